@@ -1,0 +1,17 @@
+/*---------------------------------------------------------------------------*\
+    rheologyCore: the generalized granular rheology of Roy, Luding & Weinhart,
+    New J. Phys. 19 (2017) 043014. Header-only, plain C++14, no OpenFOAM,
+    no Eigen. The one implementation used by the OpenFOAM viscosity model
+    and by demCore's fitter.
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularRheologyCore_H
+#define granularRheologyCore_H
+
+#include "shearRate.H"
+#include "coefficients.H"
+#include "correctionFunctions.H"
+#include "dimensionlessNumbers.H"
+#include "generalizedMuI.H"
+
+#endif

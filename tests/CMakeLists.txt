@@ -1,0 +1,42 @@
+# GoogleTest suites of the project that are not demCore's own (demCore keeps
+# its tests in tests/demCore, built by demCore's CMake project). Run by Alltest
+# through CTest.
+cmake_minimum_required(VERSION 3.16)
+project(granularRheologyTests CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+enable_testing()
+
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/../src/rheologyCore
+                 ${CMAKE_BINARY_DIR}/rheologyCore)
+
+# One function adds a suite: granular_add_test(NAME SOURCES... LIBS ...)
+function(granular_add_test name)
+    cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${arg_SOURCES})
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wold-style-cast)
+    target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main GTest::gmock)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+granular_add_test(testRheologyCore
+    SOURCES rheologyCore/testRheologyCore.cpp
+    LIBS granular::rheologyCore)
+# The core is C++14 at most: compile its test in C++14 to prove it
+set_target_properties(testRheologyCore PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON)
+
+# The rheology table of the main job's first stage
+add_executable(rheologyTable ${CMAKE_CURRENT_LIST_DIR}/../src/rheologyCore/tools/rheologyTable.cpp)
+target_link_libraries(rheologyTable PRIVATE granular::rheologyCore)
+target_compile_options(rheologyTable PRIVATE -Wall -Wextra -Wold-style-cast)
+
+# Case checks (tutorial runs), registered by tests/cases when present
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/cases/CMakeLists.txt)
+    add_subdirectory(cases)
+endif()

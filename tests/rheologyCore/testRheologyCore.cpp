@@ -1,0 +1,393 @@
+// Tests of the shared rheology core against hand computations from the
+// paper's appendix table (Roy, Luding & Weinhart 2017) and exact limits.
+
+#include "rheologyCore.H"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace granular::rheology;
+using ::testing::HasSubstr;
+
+namespace
+{
+const Coefficients paper;   // the appendix values
+const double inf = std::numeric_limits<double>::infinity();
+}
+
+
+// ---------------------------------------------------------------------------
+// Defaults are the appendix table
+// ---------------------------------------------------------------------------
+
+TEST(Coefficients, DefaultsAreThePapersAppendixTable)
+{
+    EXPECT_DOUBLE_EQ(paper.mu_o, 0.16);
+    EXPECT_DOUBLE_EQ(paper.mu_inf, 0.40);
+    EXPECT_DOUBLE_EQ(paper.I_o, 0.07);
+    EXPECT_DOUBLE_EQ(paper.beta, 0.50);
+    EXPECT_DOUBLE_EQ(paper.pStar_o, 0.90);
+    EXPECT_DOUBLE_EQ(paper.aPrime, 0.75);
+    EXPECT_DOUBLE_EQ(paper.pgStar_o, 2.30);
+    EXPECT_DOUBLE_EQ(paper.alpha_1, 0.48);
+    EXPECT_DOUBLE_EQ(paper.IStar, 4.85e-5);
+    EXPECT_DOUBLE_EQ(paper.a, 1.47);
+    EXPECT_EQ(validate(paper), "");
+}
+
+TEST(Coefficients, KeyTableCoversEveryMemberOnce)
+{
+    // Setting each key's member to a distinct value must change a distinct
+    // field: the table is the dictionary interface, it must not alias.
+    Coefficients c;
+    for (std::size_t i = 0; i < nCoefficientKeys; ++i)
+    {
+        c.*(coefficientKeys()[i].member) = 100.0 + i;
+    }
+    EXPECT_EQ(c.mu_o, 100.0);
+    EXPECT_EQ(c.mu_inf, 101.0);
+    EXPECT_EQ(c.I_o, 102.0);
+    EXPECT_EQ(c.beta, 103.0);
+    EXPECT_EQ(c.pStar_o, 104.0);
+    EXPECT_EQ(c.aPrime, 105.0);
+    EXPECT_EQ(c.pgStar_o, 106.0);
+    EXPECT_EQ(c.alpha_1, 107.0);
+    EXPECT_EQ(c.IStar, 108.0);
+    EXPECT_EQ(c.a, 109.0);
+    EXPECT_STREQ(coefficientKeys()[5].key, "aPrime");
+    EXPECT_STREQ(correctionKeys()[2].key, "creep");
+}
+
+
+// ---------------------------------------------------------------------------
+// Values at points computed by hand
+// ---------------------------------------------------------------------------
+
+TEST(Corrections, InertialFrictionAtIoIsTheMean)
+{
+    // mu_I(I_o) = mu_o + (mu_inf - mu_o)/2 = (0.16 + 0.40)/2
+    EXPECT_NEAR(inertialFriction(paper.I_o, paper), 0.28, 1e-15);
+}
+
+TEST(Corrections, SmallPressureAtZeroIsOneMinusAPrime)
+{
+    EXPECT_NEAR(smallPressureCorrection(0.0, paper), 0.25, 1e-15);
+    // f_g(pg_o*) = 1 - a'/e = 1 - 0.75 * 0.36787944117144233
+    EXPECT_NEAR(smallPressureCorrection(2.30, paper), 0.7240904191, 1e-10);
+}
+
+TEST(Corrections, SoftnessVanishesAtPo)
+{
+    EXPECT_NEAR(softnessCorrection(0.90, paper), 0.0, 1e-15);
+    EXPECT_NEAR(softnessCorrection(0.0, paper), 1.0, 1e-15);
+    // f_p(0.09) = 1 - sqrt(0.1)
+    EXPECT_NEAR(softnessCorrection(0.09, paper), 0.6837722339831621, 1e-14);
+}
+
+TEST(Corrections, SoftnessOutsideRangeThrowsWithTheValue)
+{
+    try
+    {
+        softnessCorrection(0.95, paper);
+        FAIL() << "no exception for p* > p_o*";
+    }
+    catch (const std::domain_error& e)
+    {
+        EXPECT_THAT(e.what(), HasSubstr("p* = 0.95"));
+        EXPECT_THAT(e.what(), HasSubstr("pStar_o = 0.9"));
+    }
+    EXPECT_THROW(softnessCorrection(-1e-3, paper), std::domain_error);
+}
+
+TEST(Corrections, CreepAtIStarIsOneMinusInverseE)
+{
+    EXPECT_NEAR(creepCorrection(paper.IStar, paper), 1.0 - std::exp(-1.0), 1e-15);
+    EXPECT_NEAR(creepCorrection(paper.IStar, paper), 0.6321205588285577, 1e-15);
+}
+
+TEST(Corrections, CohesionIsLinearInBo)
+{
+    EXPECT_DOUBLE_EQ(cohesionCorrection(0.0, paper), 1.0);
+    EXPECT_NEAR(cohesionCorrection(1.0, paper), 2.47, 1e-15);
+    EXPECT_NEAR(cohesionCorrection(3.46, paper), 1.0 + 1.47*3.46, 1e-14);
+}
+
+TEST(Corrections, ProductAtAPointComputedByHand)
+{
+    // I = 0.01, p* = 0.01, pg* = 5, Bo = 0.5, paper coefficients:
+    //   mu_I = 0.16 + 0.24/(1 + 7) = 0.19
+    //   f_p  = 1 - sqrt(0.01/0.9)            = 0.894590744661054
+    //   f_g  = 1 - 0.75 exp(-5/2.3)          = 0.9147012190515934
+    //   f_q  = 1 - exp(-(0.01/4.85e-5)^0.48) = 0.9999975207499455
+    //   f_c  = 1 + 1.47 * 0.5                = 1.735
+    //   mu   = 0.269746402842849
+    DimensionlessState s;
+    s.I = 0.01; s.pStar = 0.01; s.pgStar = 5.0; s.Bo = 0.5;
+    EXPECT_NEAR(inertialFriction(s.I, paper), 0.19, 1e-15);
+    EXPECT_NEAR(frictionCoefficient(s, paper, Corrections()),
+                0.269746402842849, 1e-14);
+}
+
+TEST(Corrections, EachSwitchRemovesExactlyItsFactor)
+{
+    DimensionlessState s;
+    s.I = 0.01; s.pStar = 0.01; s.pgStar = 5.0; s.Bo = 0.5;
+    const double all = frictionCoefficient(s, paper, Corrections());
+
+    Corrections on;
+    on.softness = false;
+    EXPECT_NEAR(frictionCoefficient(s, paper, on),
+                all/0.894590744661054, 1e-14);
+    on = Corrections(); on.smallPressure = false;
+    EXPECT_NEAR(frictionCoefficient(s, paper, on),
+                all/0.9147012190515934, 1e-14);
+    on = Corrections(); on.creep = false;
+    EXPECT_NEAR(frictionCoefficient(s, paper, on),
+                all/0.9999975207499455, 1e-14);
+    on = Corrections(); on.cohesion = false;
+    EXPECT_NEAR(frictionCoefficient(s, paper, on), all/1.735, 1e-14);
+    EXPECT_NEAR(frictionCoefficient(s, paper, Corrections::none()), 0.19, 1e-15);
+}
+
+
+// ---------------------------------------------------------------------------
+// Limits
+// ---------------------------------------------------------------------------
+
+TEST(Limits, InertialFrictionAtZeroAndInfinity)
+{
+    EXPECT_DOUBLE_EQ(inertialFriction(0.0, paper), paper.mu_o);
+    EXPECT_NEAR(inertialFriction(1e-12, paper), paper.mu_o, 1e-11);
+    EXPECT_DOUBLE_EQ(inertialFriction(inf, paper), paper.mu_inf);
+    EXPECT_NEAR(inertialFriction(1e12, paper), paper.mu_inf, 1e-12);
+}
+
+TEST(Limits, CreepVanishesAtZeroAndIsOneAtInfinity)
+{
+    EXPECT_DOUBLE_EQ(creepCorrection(0.0, paper), 0.0);
+    EXPECT_DOUBLE_EQ(creepCorrection(inf, paper), 1.0);
+    // small I: f_q ~ (I/I*)^alpha_1
+    // (1 - exp(-x))/x = 1 - x/2 + ..., x = (1e-20/4.85e-5)^0.48 ~ 3e-8
+    const double I = 1e-20;
+    EXPECT_NEAR(creepCorrection(I, paper)/std::pow(I/paper.IStar, paper.alpha_1),
+                1.0, 1e-7);
+}
+
+TEST(Limits, SmallPressureTendsToOneAtLargePressure)
+{
+    EXPECT_NEAR(smallPressureCorrection(1e3, paper), 1.0, 1e-15);
+}
+
+TEST(Limits, CohesiveShearStressIsFiniteAtZeroPressure)
+{
+    // p -> 0 with cohesion: I -> inf (mu_I -> mu_inf), pg* -> 0
+    // (f_g -> 1 - a'), f_q -> 1, f_p -> 1, and mu p -> mu_inf (1 - a') a
+    // f_c_max / d^2, the cohesive stress.
+    const MaterialProperties m = MaterialProperties::paper(0.1);
+    const GeneralizedMuI model(paper, Corrections(), m);
+    const ShearRate gammaDot = ShearRate::fromPaperDefinition(0.1);
+    const double tauC = 0.40*0.25*1.47*m.capillaryForceMax/(m.d*m.d);
+    EXPECT_NEAR(model.shearStress(gammaDot, 0.0)/tauC, 1.0, 1e-12);
+    // p = 1e-13 Pa: I = 3.1e4, mu_I/mu_inf = 1 - 1.35e-6
+    EXPECT_NEAR(model.shearStress(gammaDot, 1e-13)/tauC, 1.0, 1e-5);
+    EXPECT_TRUE(std::isfinite(model.shearStress(gammaDot, 0.0)));
+    // hand value: f_c_max = 2 pi 1.1e-3 * 0.1 cos(20 deg) = 6.4946891550e-4
+    EXPECT_NEAR(tauC, 0.40*0.25*1.47*6.494689155005809e-4/4.84e-6, 1e-9);
+    // and dry material has no stress at zero pressure
+    const GeneralizedMuI dry(paper, Corrections(), MaterialProperties::paper(0.0));
+    EXPECT_DOUBLE_EQ(dry.shearStress(gammaDot, 0.0), 0.0);
+}
+
+
+// ---------------------------------------------------------------------------
+// Monotonicity
+// ---------------------------------------------------------------------------
+
+TEST(Monotonicity, EachFactorInItsArgument)
+{
+    double prevMuI = 0, prevFq = 0, prevFg = 0, prevFc = 0, prevFp = 2;
+    for (double x = 1e-9; x < 0.9; x *= 1.3)
+    {
+        const double muI = inertialFriction(x, paper);
+        const double fq = creepCorrection(x, paper);
+        const double fg = smallPressureCorrection(x*100, paper);
+        const double fc = cohesionCorrection(x, paper);
+        const double fp = softnessCorrection(x, paper);
+        EXPECT_GT(muI, prevMuI);
+        // f_q rounds to 1 once (I/I*)^alpha_1 > 37, i.e. I > ~0.1
+        if (x < 0.01) { EXPECT_GT(fq, prevFq); } else { EXPECT_GE(fq, prevFq); }
+        EXPECT_GT(fg, prevFg); EXPECT_GT(fc, prevFc); EXPECT_LT(fp, prevFp);
+        prevMuI = muI; prevFq = fq; prevFg = fg; prevFc = fc; prevFp = fp;
+    }
+}
+
+TEST(Monotonicity, ShearStressGrowsWithShearRateAtFixedPressure)
+{
+    const GeneralizedMuI model(paper, Corrections(), MaterialProperties::paper(0.05));
+    double prev = 0;
+    for (double g = 1e-6; g < 1e2; g *= 2)
+    {
+        const double tau = model.shearStress(ShearRate::fromPaperDefinition(g), 100.0);
+        EXPECT_GT(tau, prev);
+        prev = tau;
+    }
+}
+
+
+// ---------------------------------------------------------------------------
+// Dimensionless numbers and the strain-rate convention
+// ---------------------------------------------------------------------------
+
+TEST(DimensionlessNumbers, InertialNumberByHand)
+{
+    // gammaDot = 1/s, p = 2000 Pa, rho = 2000 kg/m^3: sqrt(p/rho) = 1 m/s,
+    // so I = d = 2.2e-3
+    const MaterialProperties m = MaterialProperties::paper(0.0);
+    EXPECT_NEAR(inertialNumber(ShearRate::fromPaperDefinition(1.0), 2000.0, m),
+                2.2e-3, 1e-17);
+    // the same flow given as OpenFOAM's strainRate() = 2 gammaDot
+    EXPECT_NEAR(inertialNumber(ShearRate::fromOpenFOAMStrainRate(2.0), 2000.0, m),
+                2.2e-3, 1e-17);
+    EXPECT_NEAR(inertialNumber(ShearRate::fromEngineeringShearRate(2.0), 2000.0, m),
+                2.2e-3, 1e-17);
+}
+
+TEST(DimensionlessNumbers, StrainRateConventions)
+{
+    // simple shear u_x = S y: D_xy = S/2, |D| = sqrt(2) S/2,
+    // paper gammaDot = S/2, OpenFOAM strainRate = sqrt(2)|D| = S
+    const double S = 3.0;
+    const ShearRate fromNorm =
+        ShearRate::fromStrainRateTensorNorm(std::sqrt(2.0)*S/2);
+    EXPECT_NEAR(fromNorm.paper(), S/2, 1e-15);
+    EXPECT_NEAR(fromNorm.openFOAMStrainRate(), S, 1e-15);
+    EXPECT_DOUBLE_EQ(ShearRate::fromOpenFOAMStrainRate(S).paper(), S/2);
+}
+
+TEST(DimensionlessNumbers, PressureScalesByHand)
+{
+    const MaterialProperties m = MaterialProperties::paper(0.0);
+    // p* = p d / k = 120 * 2.2e-3 / 120
+    EXPECT_NEAR(pressureStiffness(120.0, m), 2.2e-3, 1e-17);
+    // pg* = p / (rho d g) = 43.164 / (2000 * 2.2e-3 * 9.81) = 1
+    EXPECT_NEAR(pressureGravity(2000*2.2e-3*9.81, m), 1.0, 1e-14);
+}
+
+TEST(DimensionlessNumbers, PaperBondNumberForce)
+{
+    // sigma = 0.01 N/m, d = 2.2 mm, theta = 20 deg: f_c_max = 6.495e-5 N
+    const double f = maximumCapillaryForce(0.01, 20.0*pi/180.0, 1.1e-3);
+    EXPECT_NEAR(f, 6.495e-5, 0.001e-5);
+    EXPECT_NEAR(MaterialProperties::paper(0.01).capillaryForceMax, f, 1e-20);
+    // Bo = f_c_max / (p d^2): p = f / d^2 gives Bo = 1
+    const MaterialProperties m = MaterialProperties::paper(0.01);
+    EXPECT_NEAR(bondNumber(f/(m.d*m.d), m), 1.0, 1e-14);
+    EXPECT_EQ(bondNumber(0.0, m), inf);
+    EXPECT_EQ(bondNumber(1.0, MaterialProperties::paper(0.0)), 0.0);
+    // effective radius of equal spheres is their radius
+    EXPECT_DOUBLE_EQ(effectiveRadius(1.1e-3, 1.1e-3), 1.1e-3);
+    EXPECT_NEAR(effectiveRadius(1.0, 2.0), 4.0/3.0, 1e-15);
+}
+
+TEST(DimensionlessNumbers, EtaStarIdentity)
+{
+    // eta* = eta / sqrt(d k rho) = mu sqrt(p*) / I. By hand: eta = mu p /
+    // gammaDot and gammaDot = I sqrt(p/rho) / d give eta / sqrt(d k rho) =
+    // mu sqrt(p d / k) / I. The paper's Eq. (viscosity_nondim) prints
+    // "mu p* / I" (a typo: not dimensionally the same quantity); its own
+    // Eq. (viscosity_high) uses mu_o sqrt(p*) f_c / I, as here.
+    const GeneralizedMuI model(paper, Corrections(), MaterialProperties::paper(0.2));
+    for (double p : {1.0, 30.0, 500.0})
+    {
+        for (double g : {1e-4, 1e-2, 1.0})
+        {
+            const Evaluation e = model.evaluate(ShearRate::fromPaperDefinition(g), p);
+            EXPECT_NEAR(e.etaStar/(e.mu*std::sqrt(e.state.pStar)/e.state.I), 1.0, 1e-12);
+            EXPECT_NEAR(e.shearStress/(e.mu*p), 1.0, 1e-12);
+        }
+    }
+}
+
+TEST(DimensionlessNumbers, OpenFOAMKinematicViscosityGivesTheShearStress)
+{
+    // simple shear du/dy = S: OpenFOAM stress tau_xy = rho nu du/dy must
+    // equal mu p when nu = mu p / (rho_bulk strainRate)
+    const double S = 0.4, rhoBulk = 1200.0, tau = 37.0;
+    const ShearRate g = ShearRate::fromEngineeringShearRate(S);
+    const double nu = kinematicViscosityOpenFOAM(tau, g, rhoBulk);
+    EXPECT_NEAR(rhoBulk*nu*S, tau, 1e-12);
+    EXPECT_NEAR(apparentViscosity(tau, g), tau/(S/2), 1e-12);
+}
+
+
+// ---------------------------------------------------------------------------
+// Validation: every invalid coefficient rejected with its message
+// ---------------------------------------------------------------------------
+
+struct InvalidCase
+{
+    const char* key;
+    double value;
+    const char* allowed;
+};
+
+class InvalidCoefficient : public ::testing::TestWithParam<InvalidCase> {};
+
+TEST_P(InvalidCoefficient, RejectedWithKeyValueAndRange)
+{
+    const InvalidCase& ic = GetParam();
+    Coefficients c;
+    for (std::size_t i = 0; i < nCoefficientKeys; ++i)
+    {
+        if (std::string(coefficientKeys()[i].key) == ic.key)
+        {
+            c.*(coefficientKeys()[i].member) = ic.value;
+        }
+    }
+    const std::string msg = validate(c);
+    EXPECT_THAT(msg, HasSubstr(std::string("'") + ic.key + "'"));
+    EXPECT_THAT(msg, HasSubstr(ic.allowed));
+    std::ostringstream v; v.precision(10); v << ic.value;
+    EXPECT_THAT(msg, HasSubstr("= " + v.str()));
+    EXPECT_THROW(GeneralizedMuI(c, Corrections(), MaterialProperties()),
+                 std::invalid_argument);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCoefficient, InvalidCoefficient,
+    ::testing::Values(
+        InvalidCase{"mu_o", 0.0, "mu_o > 0"},
+        InvalidCase{"mu_o", -0.1, "mu_o > 0"},
+        InvalidCase{"mu_inf", 0.16, "mu_inf > mu_o (mu_o = 0.16)"},
+        InvalidCase{"mu_inf", 0.1, "mu_inf > mu_o"},
+        InvalidCase{"I_o", 0.0, "I_o > 0"},
+        InvalidCase{"beta", -0.5, "beta > 0"},
+        InvalidCase{"pStar_o", 0.0, "pStar_o > 0"},
+        InvalidCase{"aPrime", 1.0, "0 <= aPrime < 1"},
+        InvalidCase{"aPrime", -0.01, "0 <= aPrime < 1"},
+        InvalidCase{"pgStar_o", 0.0, "pgStar_o > 0"},
+        InvalidCase{"alpha_1", 0.0, "alpha_1 > 0"},
+        InvalidCase{"IStar", -4.85e-5, "IStar > 0"},
+        InvalidCase{"a", -1.47, "a >= 0"},
+        InvalidCase{"mu_inf", std::numeric_limits<double>::quiet_NaN(), "finite"}
+    ),
+    [](const ::testing::TestParamInfo<InvalidCase>& info)
+    {
+        return std::string(info.param.key) + "_" + std::to_string(info.index);
+    });
+
+TEST(Validation, MaterialPropertiesRejected)
+{
+    MaterialProperties m;
+    m.k = -120;
+    EXPECT_THAT(validate(m), HasSubstr("'k' = -120"));
+    m = MaterialProperties(); m.d = 0;
+    EXPECT_THAT(validate(m), HasSubstr("'d' = 0 is out of range: allowed d > 0"));
+    EXPECT_EQ(validate(MaterialProperties()), "");
+}
