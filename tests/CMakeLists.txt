@@ -37,6 +37,9 @@ target_link_libraries(rheologyTable PRIVATE granular::rheologyCore)
 target_compile_options(rheologyTable PRIVATE -Wall -Wextra -Wold-style-cast)
 
 # Case checks (tutorial runs), registered by tests/cases when present
+# (re-configure when tests/cases appears or changes)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_LIST_DIR})
 if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/cases/CMakeLists.txt)
     add_subdirectory(cases)
 endif()

@@ -1,0 +1,100 @@
+#include "readGravitationalAcceleration.H"
+#include "readhRef.H"
+#include "gh.H"
+
+Info<< "Reading field p_rgh (kinematic, p/rho_bulk - g.h)\n" << endl;
+volScalarField p_rgh
+(
+    IOobject
+    (
+        "p_rgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+Info<< "Reading transportProperties\n" << endl;
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+
+// The bulk density: the rheology's own when it is generalizedMuI
+const word viscosityType(transportProperties.get<word>("transportModel"));
+const dimensionedScalar rhoBulk
+(
+    "rhoBulk",
+    dimDensity,
+    viscosityType == viscosityModels::generalizedMuI::typeName
+  ? viscosityModels::generalizedMuI::bulkDensity
+    (
+        transportProperties.subDict(viscosityType + "Coeffs")
+    )
+  : transportProperties.get<scalar>("rhoBulk")
+);
+Info<< "Bulk density rho_bulk = " << rhoBulk.value() << " kg/m^3\n" << endl;
+
+// The absolute pressure [Pa], read by the rheology: created before it
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    rhoBulk*(p_rgh + gh)
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
+
+if (p_rgh.needReference())
+{
+    p += dimensionedScalar
+    (
+        "p",
+        p.dimensions(),
+        pRefValue - getRefCellValue(p, pRefCell)
+    );
+    p_rgh = p/rhoBulk - gh;
+}
+
+mesh.setFluxRequired(p_rgh.name());
+
+Info<< "Selecting the viscosity model\n" << endl;
+autoPtr<viscosityModel> viscosity
+(
+    viscosityModel::New("nu", transportProperties, U, phi)
+);
+
+#include "createFvOptions.H"

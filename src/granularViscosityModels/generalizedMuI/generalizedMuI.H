@@ -1,0 +1,302 @@
+/*---------------------------------------------------------------------------*\
+    granularRheology: the generalized mu(I) rheology of Roy, Luding &
+    Weinhart, New J. Phys. 19 (2017) 043014, as an OpenFOAM viscosity model.
+-------------------------------------------------------------------------------
+Class
+    Foam::viscosityModels::generalizedMuI
+
+Description
+    Incompressible viscosity model of a dense granular material with the
+    generalized friction law, Eq. (comprheo) of the paper,
+
+        mu(I, p*, pg*, Bo) = mu_I(I) f_g(pg*) f_q(I) f_c(Bo) f_p(p*)
+
+        mu_I = mu_o + (mu_inf - mu_o)/(1 + I_o/I)       Eq. (mu(I))
+        f_p  = 1 - (p* / p_o*)^beta                       Eq. (mu(I,P))
+        f_g  = 1 - a' exp(-pg* / pg_o*)                   Eq. (eq:smallp)
+        f_q  = 1 - exp(-(I/I*)^alpha_1)                 Eq. (mu(I,P)_small)
+        f_c  = 1 + a Bo                                 Eq. (mu)
+
+        I = gammaDot d/sqrt(p/rho_particle),  p* = p d/k,
+        pg* = p/(rho_particle d g),           Bo = f_c_max/(p d^2)
+
+    Every formula is evaluated by the shared core (src/rheologyCore,
+    granular::rheology::GeneralizedMuI); this class only reads the
+    dictionary, gathers the strain rate and the pressure in each cell and
+    on each boundary face, regularises them and calls the core.
+
+    The shear stress is tau = mu p and the kinematic viscosity returned to
+    OpenFOAM is (physics.md section 2)
+
+        nu = mu p / (rho_bulk strainRate)
+
+    computed by the core's kinematicViscosityOpenFOAM with
+    ShearRate::fromOpenFOAMStrainRate(strainRate): OpenFOAM's strainRate()
+    = sqrt(2)|symm(grad U)| is TWICE the paper's gammaDot (gammaDot_paper =
+    1/2 du/dy in simple shear), and |tau| = sqrt(tau:tau/2) of the Newtonian
+    stress 2 rho_bulk nu symm(grad U) is then exactly mu p.
+
+    Dictionary (generalizedMuICoeffs; every physical entry is required):
+    \verbatim
+    generalizedMuICoeffs
+    {
+        #include "granularCoefficients"  // mu_o mu_inf I_o beta pStar_o
+                                         // aPrime pgStar_o alpha_1 IStar a
+        softness        on;     // f_p(p*)   the four switches: required
+        smallPressure   on;     // f_g(pg*)
+        creep           on;     // f_q(I)
+        cohesion        on;     // f_c(Bo)
+
+        d               2.2e-3; // particle diameter [m]
+        rho_particle    2000;   // particle density [kg/m^3]
+        k               120;    // normal contact stiffness [N/m]
+        g               9.81;   // |gravity| of pg* [m/s^2]
+        sigma           0.02;   // surface tension [N/m] ...
+        contactAngle    20;     // ... and contact angle [degrees]
+        // capillaryForceMax 1.3e-4; // [N] instead of sigma/contactAngle
+        solidFraction   0.6;    // or: rhoBulk 1200; [kg/m^3] (not both)
+
+        pressure        p;      // name of the pressure field
+        pressureKind    dynamic; // dynamic [Pa] or kinematic [m^2/s^2]
+
+        // Regularisation (optional, defaults shown)
+        strainRateMin   1e-6;   // floor on strainRate() [1/s]
+        pgStarMin       1e-3;   // pressure floor, as a floor on pg*
+        nuMax           1e4;    // viscosity cap [m^2/s]
+        nuRelaxation    1;      // log-space relaxation factor in (0, 1]
+
+        // Optional output fields, written with the time directories:
+        // any of I mu pStar pgStar Bo etaStar regularisation
+        writeFields     (I mu regularisation);
+    }
+    \endverbatim
+
+    Choices (where the paper or OpenFOAM is silent):
+      - g is a key of the model, not read from constant/g: the model also
+        runs in stock solvers that have no g, and in a periodic inclined
+        layer constant/g holds only the slope-normal part of gravity (the
+        along-slope part is an fvOption); pg* needs the full |g|.
+      - f_c_max = 2 pi R sigma cos(theta) with R = d/2 (equal spheres), as
+        the core's maximumCapillaryForce; contactAngle in [0, 90] degrees.
+      - rho_bulk = solidFraction rho_particle, or rhoBulk directly.
+      - Strain-rate floor: the core is evaluated at max(strainRate,
+        strainRateMin), so nu and the stress it gives stay consistent
+        (I -> 0: f_q -> 0 but nu ~ strainRate^(alpha_1 - 1) diverges; the
+        floor and the cap bound it).
+      - Pressure floor on pg*: the model is evaluated at max(p, p_min) with
+        p_min = pgStarMin rho_particle d g. The floor is stated in pg*
+        because pg* is the number that governs the free surface in the
+        paper (f_g(pg*)): p_min is then a fixed fraction of the weight of
+        one particle layer per area, the scale below which a continuum
+        pressure has no meaning; it does not depend on units, on the
+        stiffness k (which a floor on p* would) or on the bed height.
+        It also keeps I, Bo finite and nu > 0 where p <= 0 (free surface
+        faces, transient tension).
+      - p* > p_o* (f_p <= 0, particles too soft for the pressure): a fatal
+        error naming the cell and the value (the core throws), never a
+        clip.
+      - Viscosity cap nuMax: applied after the model, last.
+      - nuRelaxation alpha < 1 relaxes in log space,
+            nu <- nu_old (nu_new/nu_old)^alpha
+        (continuum-findings.md: needed for stability of quasi-static flows;
+        1 = no relaxation, the default). The ratio form keeps the dimension
+        check of OpenFOAM.
+      - The field "regularisation" marks each cell with the sum of
+        1 (strain-rate floor active), 2 (pressure floor active) and
+        4 (viscosity cap active).
+
+    Errors: a missing key is OpenFOAM's FatalIOError (file and key); an
+    out-of-range coefficient stops with the core's message "coefficient
+    'KEY' = VALUE is out of range: allowed RANGE" and the file; a missing
+    pressure field, or one with the wrong dimensions, is a FatalError.
+
+SourceFiles
+    generalizedMuI.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef generalizedMuI_H
+#define generalizedMuI_H
+
+#include "viscosityModel.H"
+#include "dimensionedScalar.H"
+#include "volFields.H"
+#include "PtrList.H"
+
+// The shared core (src/rheologyCore); its own generalizedMuI.H is found
+// next to rheologyCore.H, not this file
+#include "rheologyCore.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class generalizedMuI Declaration
+\*---------------------------------------------------------------------------*/
+
+class generalizedMuI
+:
+    public viscosityModel
+{
+public:
+
+    //- Bits of the "regularisation" output field
+    enum regularisationBits
+    {
+        strainRateFloor = 1,
+        pressureFloor = 2,
+        viscosityCap = 4
+    };
+
+    //- The result at one point
+    struct pointResult
+    {
+        scalar nu;
+        granular::rheology::Evaluation eval;
+        label flags;
+    };
+
+
+private:
+
+    // Private data
+
+        dictionary coeffDict_;
+
+        //- The core model (coefficients, switches, material)
+        granular::rheology::GeneralizedMuI model_;
+
+        //- Bulk density [kg/m^3]
+        scalar rhoBulk_;
+
+        //- Pressure field name and kind
+        word pName_;
+        bool kinematicPressure_;
+
+        // Regularisation
+        scalar strainRateMin_;
+        scalar pgStarMin_;
+        scalar nuMax_;
+        scalar nuRelaxation_;
+
+        //- Requested output fields
+        wordList writeFields_;
+        PtrList<volScalarField> outputs_;
+
+        //- Whether nu_ holds a previous iterate (for the relaxation)
+        bool haveOld_;
+
+        volScalarField nu_;
+
+
+    // Private Member Functions
+
+        //- Read the coefficient dictionary into a core model
+        static granular::rheology::GeneralizedMuI readModel
+        (
+            const dictionary& dict
+        );
+
+        //- Read the remaining (non-core) entries
+        void readSettings(const dictionary& dict);
+
+        //- The pressure field named by 'pressure', from the registry
+        //  (kinematic or dynamic as 'pressureKind' says)
+        const volScalarField& pressureField() const;
+
+        //- nu, the core's evaluation and the flags at one point
+        pointResult evaluate(scalar strainRate, scalar p) const;
+
+        //- Evaluate everywhere and store in nu_ (and the output fields)
+        void calcNu();
+
+        //- Create the requested output fields
+        void makeOutputs();
+
+        //- No copy construct
+        generalizedMuI(const generalizedMuI&) = delete;
+
+        //- No copy assignment
+        void operator=(const generalizedMuI&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("generalizedMuI");
+
+
+    // Constructors
+
+        //- Construct from components
+        generalizedMuI
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~generalizedMuI() = default;
+
+
+    // Static Member Functions
+
+        //- The bulk density [kg/m^3] from a generalizedMuICoeffs dictionary:
+        //  rhoBulk, or solidFraction*rho_particle (exactly one of the two)
+        static scalar bulkDensity(const dictionary& coeffDict);
+
+
+    // Member Functions
+
+        //- The core model
+        const granular::rheology::GeneralizedMuI& model() const
+        {
+            return model_;
+        }
+
+        //- Bulk density [kg/m^3]
+        scalar rhoBulk() const
+        {
+            return rhoBulk_;
+        }
+
+        //- Return the laminar viscosity
+        virtual tmp<volScalarField> nu() const
+        {
+            return nu_;
+        }
+
+        //- Return the laminar viscosity for patch
+        virtual tmp<scalarField> nu(const label patchi) const
+        {
+            return nu_.boundaryField()[patchi];
+        }
+
+        //- Correct the laminar viscosity
+        virtual void correct()
+        {
+            calcNu();
+        }
+
+        //- Read transportProperties dictionary
+        virtual bool read(const dictionary& viscosityProperties);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,36 @@
+# The tutorial case checks (verification cases of the OpenFOAM half), added
+# by tests/CMakeLists.txt. Each runs a tutorial's Allrun on a fresh copy in
+# the build tree; the Allrun ends with a check that asserts numbers and exits
+# non-zero on failure. Label "long": full-size variants (./Alltest --full).
+
+set(granularCaseRunner ${CMAKE_CURRENT_LIST_DIR}/runCase)
+
+# granular_add_case(NAME TUTORIAL [LONG] [PROCESSORS n] [TIMEOUT s] [ARGS ...])
+function(granular_add_case name tutorial)
+    cmake_parse_arguments(arg "LONG" "PROCESSORS;TIMEOUT" "ARGS" ${ARGN})
+    add_test(NAME case.${name}
+        COMMAND ${granularCaseRunner} ${tutorial}
+                ${CMAKE_CURRENT_BINARY_DIR}/run/${name} ${arg_ARGS})
+    set(labels cases)
+    if(arg_LONG)
+        list(APPEND labels long)
+    endif()
+    if(NOT arg_TIMEOUT)
+        set(arg_TIMEOUT 600)
+    endif()
+    if(NOT arg_PROCESSORS)
+        set(arg_PROCESSORS 1)
+    endif()
+    set_tests_properties(case.${name} PROPERTIES
+        LABELS "${labels}" TIMEOUT ${arg_TIMEOUT}
+        PROCESSORS ${arg_PROCESSORS})
+endfunction()
+
+# Case 1: simple shear at imposed pressure, dry and wet sets
+granular_add_case(simpleShear simpleShear TIMEOUT 120)
+
+# Bad input: FatalIOError messages naming file, key, value, range
+add_test(NAME case.badInput
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/badInput
+            ${CMAKE_CURRENT_BINARY_DIR}/run/badInput)
+set_tests_properties(case.badInput PROPERTIES LABELS cases TIMEOUT 120)
