@@ -34,3 +34,18 @@ add_test(NAME case.badInput
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/badInput
             ${CMAKE_CURRENT_BINARY_DIR}/run/badInput)
 set_tests_properties(case.badInput PROPERTIES LABELS cases TIMEOUT 120)
+
+# Case 2: inclined plane, mu_I(I) only, against the analytic Bagnold profile
+granular_add_case(inclinedPlane.bagnold inclinedPlane TIMEOUT 300
+    ARGS bagnold -cells 20)
+# Case 3: inclined plane, every correction on (cohesive), against 1-D quadrature
+granular_add_case(inclinedPlane.fullLaw inclinedPlane TIMEOUT 300
+    ARGS fullLaw -cells 20)
+# Case 5: decomposePar + mpirun -np 2 gives the serial result
+granular_add_case(inclinedPlane.parallel inclinedPlane TIMEOUT 300
+    PROCESSORS 2 ARGS bagnold -cells 20 -parallel)
+# Case 4: mesh refinement series (the README table)
+granular_add_case(inclinedPlane.refinement.bagnold inclinedPlane LONG
+    TIMEOUT 900 ARGS refinement bagnold)
+granular_add_case(inclinedPlane.refinement.fullLaw inclinedPlane LONG
+    TIMEOUT 900 ARGS refinement fullLaw)
