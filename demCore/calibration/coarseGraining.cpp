@@ -1,0 +1,616 @@
+#include "coarseGraining.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace demcore
+{
+namespace calibration
+{
+
+namespace rh = granular::rheology;
+
+namespace
+{
+
+constexpr double pi = 3.14159265358979323846;
+
+std::string bad(const char* key, double v, const std::string& allowed)
+{
+    std::ostringstream os;
+    os.precision(10);
+    os << "cg setting '" << key << "' = " << v << " is out of range: allowed "
+       << allowed;
+    return os.str();
+}
+
+// Cylindrical basis at a point
+struct Basis
+{
+    Eigen::Vector3d er, ephi;
+    double r, z;
+};
+
+Basis basisAt(const Eigen::Vector3d& x)
+{
+    Basis b;
+    b.r = std::hypot(x.x(), x.y());
+    const double phi = std::atan2(x.y(), x.x());
+    b.er = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
+    b.ephi = Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0);
+    b.z = x.z();
+    return b;
+}
+
+Eigen::Vector3d toCylindrical(const Basis& b, const Eigen::Vector3d& v)
+{
+    return Eigen::Vector3d(v.dot(b.er), v.dot(b.ephi), v.z());
+}
+
+// The accumulated sums on the grid (over snapshots)
+struct Sums
+{
+    std::vector<double> n, m, dmdr, dmdz, vol, w, dwdr, dwdz;
+    std::vector<Eigen::Vector3d> j;
+    std::vector<Eigen::Matrix3d> mvv, contact;
+
+    explicit Sums(std::size_t cells)
+    :
+        n(cells, 0), m(cells, 0), dmdr(cells, 0), dmdz(cells, 0),
+        vol(cells, 0), w(cells, 0), dwdr(cells, 0), dwdz(cells, 0),
+        j(cells, Eigen::Vector3d::Zero()),
+        mvv(cells, Eigen::Matrix3d::Zero()),
+        contact(cells, Eigen::Matrix3d::Zero())
+    {}
+};
+
+// Cells whose centre lies within the cut-off of (r, z)
+struct CellRange
+{
+    std::size_t ir0, ir1, iz0, iz1;   // inclusive; empty when ir0 > ir1
+    bool empty() const { return ir0 > ir1 || iz0 > iz1; }
+};
+
+class Grid
+{
+public:
+    double rLo, zLo, dr, dz;
+    std::size_t nr, nz;
+
+    double r(std::size_t ir) const { return rLo + (ir + 0.5)*dr; }
+    double z(std::size_t iz) const { return zLo + (iz + 0.5)*dz; }
+
+    CellRange around(double rs, double zs, double c) const
+    {
+        auto lo = [](double x, double x0, double h)
+        {
+            return std::max(0.0, std::ceil((x - x0)/h - 0.5));
+        };
+        auto hi = [](double x, double x0, double h, std::size_t n)
+        {
+            return std::min(double(n) - 1, std::floor((x - x0)/h - 0.5));
+        };
+        CellRange cr{1, 0, 1, 0};
+        const double a0 = lo(rs - c, rLo, dr), a1 = hi(rs + c, rLo, dr, nr);
+        const double b0 = lo(zs - c, zLo, dz), b1 = hi(zs + c, zLo, dz, nz);
+        if (a1 < a0 || b1 < b0)
+        {
+            return cr;
+        }
+        cr.ir0 = static_cast<std::size_t>(a0);
+        cr.ir1 = static_cast<std::size_t>(a1);
+        cr.iz0 = static_cast<std::size_t>(b0);
+        cr.iz1 = static_cast<std::size_t>(b1);
+        return cr;
+    }
+};
+
+// Wedge angle: /parameters, else 2 pi / round(2 pi / phi-extent)
+double findWedgeAngle
+(
+    const SnapshotFile& f,
+    const Snapshot& first,
+    std::string& how
+)
+{
+    double v = 0;
+    std::string name;
+    if (f.parameter({"wedgeAngle", "geometry.wedgeAngle", "wedge_angle"}, v,
+                    &name))
+    {
+        how = "parameters attribute '" + name + "'";
+        if (v > 2*pi + 1e-9)     // given in degrees
+        {
+            v *= pi/180;
+        }
+        return v;
+    }
+    double lo = 1e300, hi = -1e300;
+    const ParticleTable& pt = f.particles();
+    for (std::size_t i = 0; i < pt.size(); ++i)
+    {
+        const double phi = std::atan2(first.position[i].y(),
+                                      first.position[i].x());
+        lo = std::min(lo, phi);
+        hi = std::max(hi, phi);
+    }
+    const double extent = hi - lo;
+    if (!(extent > 0))
+    {
+        throw std::runtime_error
+        (
+            "snapshot file '" + f.path() + "': cannot estimate the wedge "
+            "angle (no /parameters attribute 'wedgeAngle' and the particles "
+            "span no angle): give --wedge-angle"
+        );
+    }
+    const double copies = std::max(1.0, std::round(2*pi/extent));
+    how = "estimated from the particles' angular extent ("
+        + std::to_string(extent*180/pi) + " deg)";
+    return 2*pi/copies;
+}
+
+double requireParameter
+(
+    const SnapshotFile& f,
+    double given,
+    std::initializer_list<const char*> names,
+    const char* option,
+    double fallback,
+    bool hasFallback
+)
+{
+    if (!std::isnan(given))
+    {
+        return given;
+    }
+    double v = 0;
+    if (f.parameter(names, v))
+    {
+        return v;
+    }
+    if (hasFallback)
+    {
+        return fallback;
+    }
+    std::string list;
+    for (const char* n : names)
+    {
+        list += std::string(list.empty() ? "" : ", ") + n;
+    }
+    throw std::runtime_error
+    (
+        "snapshot file '" + f.path() + "': none of the /parameters attributes "
+        + list + " is present: give " + option
+    );
+}
+
+} // namespace
+
+
+std::string validate(const CgSettings& s)
+{
+    if (s.nr < 2) return bad("nr", double(s.nr), ">= 2");
+    if (s.nz < 2) return bad("nz", double(s.nz), ">= 2");
+    if (!std::isnan(s.rLo) && !(s.rLo >= 0)) return bad("rLo", s.rLo, ">= 0");
+    if (!std::isnan(s.rLo) && !std::isnan(s.rHi) && !(s.rHi > s.rLo))
+        return bad("rHi", s.rHi, "> rLo");
+    if (!std::isnan(s.zLo) && !std::isnan(s.zHi) && !(s.zHi > s.zLo))
+        return bad("zHi", s.zHi, "> zLo");
+    if (!std::isnan(s.width) && !(s.width > 0))
+        return bad("width", s.width, "> 0");
+    if (!std::isnan(s.cutoff) && !(s.cutoff > 0))
+        return bad("cutoff", s.cutoff, "> 0");
+    if (!(s.tEnd >= s.tStart)) return bad("tEnd", s.tEnd, ">= tStart");
+    if (s.stride < 1) return bad("stride", double(s.stride), ">= 1");
+    if (!std::isnan(s.wedgeAngle) && !(s.wedgeAngle > 0
+                                       && s.wedgeAngle <= 2*pi + 1e-12))
+        return bad("wedgeAngle", s.wedgeAngle, "0 < wedgeAngle <= 2 pi");
+    if (!(s.centreFraction > 0 && s.centreFraction < 1))
+        return bad("centreFraction", s.centreFraction, "0 < value < 1");
+    if (!(s.criticalFraction > 0 && s.criticalFraction <= s.centreFraction))
+        return bad("criticalFraction", s.criticalFraction,
+                   "0 < value <= centreFraction");
+    if (!(s.excludeRAbove > s.excludeRBelow))
+        return bad("excludeRAbove", s.excludeRAbove, "> excludeRBelow");
+    if (!(s.excludeZAbove > s.excludeZBelow))
+        return bad("excludeZAbove", s.excludeZAbove, "> excludeZBelow");
+    return std::string();
+}
+
+
+CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
+{
+    const std::string msg = validate(settings);
+    if (!msg.empty())
+    {
+        throw std::invalid_argument(msg);
+    }
+    const std::vector<SnapshotEntry> all =
+        file.window(settings.tStart, settings.tEnd);
+    std::vector<SnapshotEntry> use;
+    for (std::size_t k = 0; k < all.size(); k += settings.stride)
+    {
+        use.push_back(all[k]);
+    }
+    if (use.empty())
+    {
+        std::ostringstream os;
+        os << "snapshot file '" << file.path() << "': no snapshot in the time "
+           << "window [" << settings.tStart << ", " << settings.tEnd << "] s ("
+           << file.entries().size() << " snapshots";
+        if (!file.entries().empty())
+        {
+            os << " from t = " << file.entries().front().time << " to "
+               << file.entries().back().time << " s";
+        }
+        os << ")";
+        throw std::runtime_error(os.str());
+    }
+
+    const ParticleTable& pt = file.particles();
+    const Snapshot first = file.read(use.front());
+
+    // material from the particle table and the parameters
+    double sumR = 0, sumM = 0, sumV = 0, maxR = 0;
+    std::size_t nFree = 0;
+    for (std::size_t i = 0; i < pt.size(); ++i)
+    {
+        if (!pt.isFree(i))
+        {
+            continue;
+        }
+        ++nFree;
+        sumR += pt.radius[i];
+        sumM += pt.mass[i];
+        sumV += 4.0/3.0*pi*std::pow(pt.radius[i], 3);
+        maxR = std::max(maxR, pt.radius[i]);
+    }
+    if (nFree == 0)
+    {
+        throw std::runtime_error
+        (
+            "snapshot file '" + file.path() + "': no free particles (kind 0)"
+        );
+    }
+
+    CgResult res;
+    res.settings = settings;
+    res.source = file.path();
+    res.creatorVersion = file.creatorVersion();
+    res.config = file.configText();
+    res.nSnapshots = use.size();
+    res.tFirst = use.front().time;
+    res.tLast = use.back().time;
+    res.includeFixed = settings.includeFixed;
+
+    rh::MaterialProperties& mat = res.material;
+    mat.d = 2*sumR/double(nFree);    // paper: d_p = <d>
+    mat.rho = sumM/sumV;
+    mat.k = requireParameter(file, settings.stiffness,
+        {"k", "normalStiffness", "stiffness", "contact.k"}, "--stiffness",
+        0, false);
+    mat.g = requireParameter(file, settings.gravity,
+        {"g", "gravity", "gravity.g"}, "--gravity", 0, false);
+    res.surfaceTension = requireParameter(file, settings.surfaceTension,
+        {"sigma", "surfaceTension", "liquidBridge.sigma"}, "--sigma", 0, true);
+    res.contactAngle = requireParameter(file, settings.contactAngle,
+        {"theta", "contactAngle", "liquidBridge.theta"}, "--contact-angle",
+        20*pi/180, true);
+    if (res.contactAngle > pi)   // given in degrees
+    {
+        res.contactAngle *= pi/180;
+    }
+    res.rotationRate = requireParameter(file, settings.rotationRate,
+        {"Omega", "rotationRate", "omega", "geometry.Omega"}, "--omega", 0,
+        true);
+    res.fillHeight = requireParameter(file, settings.fillHeight,
+        {"fillHeight", "H", "geometry.fillHeight"}, "--fill-height", 0, true);
+    mat.capillaryForceMax = rh::maximumCapillaryForce
+    (
+        res.surfaceTension, res.contactAngle, 0.5*mat.d
+    );
+    const std::string mmsg = rh::validate(mat);
+    if (!mmsg.empty())
+    {
+        throw std::runtime_error
+        (
+            "snapshot file '" + file.path() + "': material: " + mmsg
+        );
+    }
+
+    std::string how;
+    res.wedgeAngle = std::isnan(settings.wedgeAngle)
+                   ? findWedgeAngle(file, first, how) : settings.wedgeAngle;
+
+    res.width = std::isnan(settings.width) ? sumR/double(nFree)
+                                           : settings.width;
+    res.cutoff = std::isnan(settings.cutoff) ? 3*res.width : settings.cutoff;
+    res.kernel = settings.kernel;
+    const CgKernel kernel(settings.kernel, res.width, res.cutoff);
+
+    // grid range: the free particles of the first snapshot
+    double rmin = 1e300, rmax = -1e300, zmin = 1e300, zmax = -1e300;
+    for (std::size_t i = 0; i < pt.size(); ++i)
+    {
+        if (!pt.isFree(i))
+        {
+            continue;
+        }
+        const Eigen::Vector3d& x = first.position[i];
+        const double r = std::hypot(x.x(), x.y());
+        rmin = std::min(rmin, r - pt.radius[i]);
+        rmax = std::max(rmax, r + pt.radius[i]);
+        zmin = std::min(zmin, x.z() - pt.radius[i]);
+        zmax = std::max(zmax, x.z() + pt.radius[i]);
+    }
+    Grid grid;
+    const double rLo = std::isnan(settings.rLo) ? std::max(0.0, rmin)
+                                                : settings.rLo;
+    const double rHi = std::isnan(settings.rHi) ? rmax : settings.rHi;
+    const double zLo = std::isnan(settings.zLo) ? zmin : settings.zLo;
+    const double zHi = std::isnan(settings.zHi) ? zmax + maxR : settings.zHi;
+    if (!(rHi > rLo) || !(zHi > zLo))
+    {
+        throw std::runtime_error
+        (
+            "snapshot file '" + file.path() + "': empty grid range"
+        );
+    }
+    grid.rLo = rLo;
+    grid.zLo = zLo;
+    grid.nr = settings.nr;
+    grid.nz = settings.nz;
+    grid.dr = (rHi - rLo)/double(grid.nr);
+    grid.dz = (zHi - zLo)/double(grid.nz);
+    res.nr = grid.nr;
+    res.nz = grid.nz;
+    for (std::size_t ir = 0; ir < grid.nr; ++ir) res.r.push_back(grid.r(ir));
+    for (std::size_t iz = 0; iz < grid.nz; ++iz) res.z.push_back(grid.z(iz));
+
+    const std::size_t cells = grid.nr*grid.nz;
+    Sums S(cells);
+    const double c = kernel.cutoff();
+    const double phiW = res.wedgeAngle;
+
+    for (std::size_t k = 0; k < use.size(); ++k)
+    {
+        const Snapshot snap = k == 0 ? first : file.read(use[k]);
+
+        // particles
+        for (std::size_t i = 0; i < pt.size(); ++i)
+        {
+            if (!settings.includeFixed && !pt.isFree(i))
+            {
+                continue;
+            }
+            const Basis b = basisAt(snap.position[i]);
+            if (!(b.r > 0))
+            {
+                continue;   // on the axis: no toroidal volume
+            }
+            const double m = pt.mass[i];
+            const double vol = 4.0/3.0*pi*std::pow(pt.radius[i], 3);
+            const Eigen::Vector3d v = toCylindrical(b, snap.velocity[i]);
+            const double w = v.y()/b.r;
+            const Eigen::Matrix3d vv = v*v.transpose();
+            const double scale = 1.0/(phiW*b.r);
+            const CellRange cr = grid.around(b.r, b.z, c);
+            if (cr.empty())
+            {
+                continue;
+            }
+            for (std::size_t iz = cr.iz0; iz <= cr.iz1; ++iz)
+            {
+                for (std::size_t ir = cr.ir0; ir <= cr.ir1; ++ir)
+                {
+                    double psi, dpr, dpz;
+                    kernel.valueAndGradient(grid.r(ir) - b.r,
+                                            grid.z(iz) - b.z, psi, dpr, dpz);
+                    if (psi == 0)
+                    {
+                        continue;
+                    }
+                    psi *= scale;
+                    dpr *= scale;
+                    dpz *= scale;
+                    const std::size_t ci = iz*grid.nr + ir;
+                    S.n[ci] += psi;
+                    S.m[ci] += m*psi;
+                    S.dmdr[ci] += m*dpr;
+                    S.dmdz[ci] += m*dpz;
+                    S.vol[ci] += vol*psi;
+                    S.w[ci] += m*w*psi;
+                    S.dwdr[ci] += m*w*dpr;
+                    S.dwdz[ci] += m*w*dpz;
+                    S.j[ci] += (m*psi)*v;
+                    S.mvv[ci] += (m*psi)*vv;
+                }
+            }
+        }
+
+        // contacts: f (x) b spread along the branch line
+        const double step = c/12;
+        for (std::size_t q = 0; q < snap.contactI.size(); ++q)
+        {
+            const Eigen::Vector3d& f = snap.contactForce[q];
+            const Eigen::Vector3d& bvec = snap.contactBranch[q];
+            const Eigen::Vector3d& xi =
+                snap.position[static_cast<std::size_t>(snap.contactI[q])];
+            const std::size_t nSeg = std::max<std::size_t>
+            (
+                1, static_cast<std::size_t>(std::ceil(bvec.norm()/step))
+            );
+            for (std::size_t s = 0; s < nSeg; ++s)
+            {
+                const double t = (s + 0.5)/double(nSeg);
+                const Eigen::Vector3d x = xi - t*bvec;
+                const Basis b = basisAt(x);
+                if (!(b.r > 0))
+                {
+                    continue;
+                }
+                const CellRange cr = grid.around(b.r, b.z, c);
+                if (cr.empty())
+                {
+                    continue;
+                }
+                const Eigen::Matrix3d fb =
+                    toCylindrical(b, f)*toCylindrical(b, bvec).transpose()
+                  /(double(nSeg)*phiW*b.r);
+                for (std::size_t iz = cr.iz0; iz <= cr.iz1; ++iz)
+                {
+                    for (std::size_t ir = cr.ir0; ir <= cr.ir1; ++ir)
+                    {
+                        const double psi =
+                            kernel.value(grid.r(ir) - b.r, grid.z(iz) - b.z);
+                        if (psi != 0)
+                        {
+                            S.contact[iz*grid.nr + ir] += psi*fb;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    // time averages and the fields
+    const double inv = 1.0/double(use.size());
+    res.numberDensity.resize(cells);
+    res.density.resize(cells);
+    res.solidFraction.resize(cells);
+    res.velocity.assign(cells, Eigen::Vector3d::Zero());
+    res.angularVelocity.assign(cells, 0);
+    res.dOmegaDr.assign(cells, 0);
+    res.dOmegaDz.assign(cells, 0);
+    res.stressKinetic.assign(cells, Eigen::Matrix3d::Zero());
+    res.stressContact.resize(cells);
+    res.stress.resize(cells);
+    for (std::size_t ci = 0; ci < cells; ++ci)
+    {
+        res.numberDensity[ci] = S.n[ci]*inv;
+        const double rho = S.m[ci]*inv;
+        res.density[ci] = rho;
+        res.solidFraction[ci] = S.vol[ci]*inv;
+        if (rho > 0)
+        {
+            const Eigen::Vector3d u = S.j[ci]*inv/rho;
+            res.velocity[ci] = u;
+            const double w = S.w[ci]/S.m[ci];
+            res.angularVelocity[ci] = w;
+            res.dOmegaDr[ci] = (S.dwdr[ci] - w*S.dmdr[ci])/S.m[ci];
+            res.dOmegaDz[ci] = (S.dwdz[ci] - w*S.dmdz[ci])/S.m[ci];
+            res.stressKinetic[ci] = S.mvv[ci]*inv - rho*u*u.transpose();
+        }
+        res.stressContact[ci] = S.contact[ci]*inv;
+        res.stress[ci] = res.stressKinetic[ci] + res.stressContact[ci];
+    }
+
+    deriveRheology(res);
+    return res;
+}
+
+
+void deriveRheology(CgResult& res)
+{
+    const CgSettings& s = res.settings;
+    const std::size_t cells = res.nr*res.nz;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const rh::MaterialProperties& mat = res.material;
+
+    for (auto* v : {&res.gammaDot, &res.p, &res.tau, &res.mu, &res.I,
+                    &res.pStar, &res.pgStar, &res.Bo, &res.etaStar})
+    {
+        v->assign(cells, nan);
+    }
+    res.included.assign(cells, 0);
+    res.bandCentre.assign(cells, 0);
+    res.criticalState.assign(cells, 0);
+    res.gammaDotMax.assign(res.nz, 0);
+
+    double pw = 0, w = 0;
+    for (std::size_t iz = 0; iz < res.nz; ++iz)
+    {
+        for (std::size_t ir = 0; ir < res.nr; ++ir)
+        {
+            const std::size_t ci = res.index(iz, ir);
+            const double r = res.r[ir];
+            const Eigen::Matrix3d sig =
+                0.5*(res.stress[ci] + res.stress[ci].transpose());
+            const double p = sig.trace()/3;
+            if (res.solidFraction[ci] >= s.bedSolidFraction)
+            {
+                pw += p*r;
+                w += r;
+            }
+            if (res.solidFraction[ci] < s.emptySolidFraction)
+            {
+                continue;
+            }
+            const Eigen::Matrix3d dev = sig - p*Eigen::Matrix3d::Identity();
+            const double tau = std::sqrt(0.5*(dev.array()*dev.array()).sum());
+            const double gd = 0.5*r*std::hypot(res.dOmegaDr[ci],
+                                               res.dOmegaDz[ci]);
+            const rh::ShearRate rate = rh::ShearRate::fromPaperDefinition(gd);
+            res.gammaDot[ci] = gd;
+            res.p[ci] = p;
+            res.tau[ci] = tau;
+            if (p > 0)
+            {
+                res.mu[ci] = tau/p;
+                res.I[ci] = rh::inertialNumber(rate, p, mat);
+                res.pStar[ci] = rh::pressureStiffness(p, mat);
+                res.pgStar[ci] = rh::pressureGravity(p, mat);
+                res.Bo[ci] = rh::bondNumber(p, mat);
+                if (gd > 0)
+                {
+                    res.etaStar[ci] = rh::dimensionlessViscosity
+                    (
+                        rh::apparentViscosity(tau, rate), mat
+                    );
+                }
+            }
+            const double z = res.z[iz];
+            const bool inside = r >= s.excludeRBelow && r <= s.excludeRAbove
+                             && z >= s.excludeZBelow && z <= s.excludeZAbove;
+            if (inside && p > 0 && gd > 0)
+            {
+                res.included[ci] = 1;
+                res.gammaDotMax[iz] = std::max(res.gammaDotMax[iz], gd);
+            }
+        }
+    }
+    res.pMean = w > 0 ? pw/w : 0;
+    res.globalBondNumber = res.pMean > 0 ? rh::bondNumber(res.pMean, mat) : 0;
+
+    res.nCentre = res.nCritical = res.nIncluded = 0;
+    for (std::size_t iz = 0; iz < res.nz; ++iz)
+    {
+        for (std::size_t ir = 0; ir < res.nr; ++ir)
+        {
+            const std::size_t ci = res.index(iz, ir);
+            if (!res.included[ci])
+            {
+                continue;
+            }
+            ++res.nIncluded;
+            const double gd = res.gammaDot[ci];
+            if (gd > s.criticalFraction*res.gammaDotMax[iz])
+            {
+                res.criticalState[ci] = 1;
+                ++res.nCritical;
+            }
+            if (gd > s.centreFraction*res.gammaDotMax[iz])
+            {
+                res.bandCentre[ci] = 1;
+                ++res.nCentre;
+            }
+        }
+    }
+}
+
+} // namespace calibration
+} // namespace demcore

@@ -1,0 +1,147 @@
+// demCore calibration: axisymmetric (r, z) coarse-graining of snapshots
+// (Goldhirsch 2010; Weinhart, Thornton, Luding & Bokhove 2012), as used by
+// the paper's Sec. 2.3 (47 x 47 toroidal bins, time average over snapshots).
+//
+// Toroidal kernel. A particle i at (r_i, phi_i, z_i) of a wedge of angle Phi
+// (periodic in phi; Phi = 2 pi for a full ring) contributes
+//
+//     psiT_i(r, z) = psi(r - r_i, z - z_i) / (Phi r_i)
+//
+// with psi the planar kernel of cgKernel.hpp. CHOICE (the paper gives no
+// formula): dividing by the SOURCE radius r_i makes int psiT_i Phi r dr dz = 1
+// exactly (mass is conserved) and reproduces a uniform density and any
+// linear field exactly; its r-derivative is psi_r / (Phi r_i).
+//
+// Fields (time averages over the chosen snapshots, sums over free particles
+// unless includeFixed; vectors and tensors in the cylindrical basis
+// (e_r, e_phi, e_z) of the particle or of the point on the branch line):
+//   n   = sum psiT_i                       number density [1/m^3]
+//   rho = sum m_i psiT_i                   mass density [kg/m^3]
+//   nu  = sum V_i psiT_i                   solid fraction, V_i = 4/3 pi R_i^3
+//   j   = sum m_i v_i psiT_i,  u = j/rho   velocity (u_r, u_phi, u_z)
+//   omega = sum m_i (v_phi,i / r_i) psiT_i / rho   angular velocity [rad/s]
+//   sigma_k = sum m_i v_i v_i psiT_i - rho u u     kinetic stress
+//   sigma_c = sum_c f_c b_c int_0^1 psiT(x_i - s b_c) ds   contact stress
+// The contact stress is spread along the branch vector b_c = x_i - x_j
+// (for a wall contact: x_i - contact point), each pair once, f_c the force
+// on i; compressive stress is positive (snapshot-layout.md). The line
+// integral is a midpoint rule with steps of at most cutoff/12 (w/4 for the
+// Gaussian's default cut-off), each point projected on its own basis.
+//
+// Shear rate, the PAPER's definition (physics.md Sec. 2, Eq. (s_r)):
+//   gammaDot = 1/2 sqrt((du_phi/dr - u_phi/r)^2 + (du_phi/dz)^2)
+//            = r/2 |grad omega|          (u_phi = r omega)
+// CHOICE: evaluated from the analytic kernel gradient of the coarse-grained
+// angular velocity omega, so a rigid rotation gives gammaDot = 0 exactly for
+// any kernel width (the gradient of j_phi/rho would carry an O(w^2/r^2) Omega
+// error).
+#pragma once
+
+#include "cgKernel.hpp"
+#include "snapshotFile.hpp"
+
+#include "rheologyCore.H"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace demcore
+{
+namespace calibration
+{
+
+constexpr double notSet = std::numeric_limits<double>::quiet_NaN();
+
+struct CgSettings
+{
+    std::size_t nr = 47;
+    std::size_t nz = 47;
+    //- Grid range; NaN: from the free particles of the first snapshot
+    double rLo = notSet, rHi = notSet, zLo = notSet, zHi = notSet;
+
+    KernelType kernel = KernelType::gaussian;
+    double width = notSet;       //!< NaN: the mean free-particle radius
+    double cutoff = notSet;      //!< NaN: 3 width
+
+    double tStart = -std::numeric_limits<double>::infinity();
+    double tEnd = std::numeric_limits<double>::infinity();
+    std::size_t stride = 1;      //!< every stride-th snapshot of the window
+
+    double wedgeAngle = notSet;  //!< [rad]; NaN: parameters or estimate
+    bool includeFixed = false;   //!< count fixed particles in n, rho, j
+
+    // Material and run inputs; NaN: from /parameters (see cg-layout.md)
+    double stiffness = notSet;           //!< k [N/m]
+    double gravity = notSet;             //!< |g| [m/s^2]
+    double surfaceTension = notSet;      //!< sigma [N/m]
+    double contactAngle = notSet;        //!< theta [rad]
+    double rotationRate = notSet;        //!< Omega [rev/s]
+    double fillHeight = notSet;          //!< H [m]
+
+    // Analysis region (the paper's exclusion of walls and surface, Sec. 4)
+    double excludeRBelow = 0.045;
+    double excludeRAbove = 0.105;
+    double excludeZBelow = 0.004;
+    double excludeZAbove = 0.035;
+    double centreFraction = 0.8;     //!< shear-band centre: > 0.8 max(z)
+    double criticalFraction = 0.1;   //!< critical state: > 0.1 max(z)
+    double bedSolidFraction = 0.25;  //!< cells counted in p_mean of Bo_g
+    double emptySolidFraction = 0.01;//!< below: no derived values
+};
+
+//- Check the settings; "" or a message naming the setting, value, range
+std::string validate(const CgSettings& s);
+
+//- Everything cg computes; arrays are [nz][nr] row-major, index iz*nr + ir
+struct CgResult
+{
+    std::vector<double> r, z;
+    std::size_t nr = 0, nz = 0;
+    std::size_t index(std::size_t iz, std::size_t ir) const
+    {
+        return iz*nr + ir;
+    }
+
+    // provenance and inputs
+    std::string source;
+    std::string creatorVersion;
+    std::string config;
+    std::size_t nSnapshots = 0;
+    double tFirst = 0, tLast = 0;
+    KernelType kernel = KernelType::gaussian;
+    double width = 0, cutoff = 0, wedgeAngle = 0;
+    granular::rheology::MaterialProperties material;
+    double surfaceTension = 0, contactAngle = 0, rotationRate = 0;
+    double fillHeight = 0;
+    bool includeFixed = false;
+    CgSettings settings;
+
+    // fields
+    std::vector<double> numberDensity, density, solidFraction;
+    std::vector<Eigen::Vector3d> velocity;
+    std::vector<double> angularVelocity, dOmegaDr, dOmegaDz;
+    std::vector<Eigen::Matrix3d> stressKinetic, stressContact, stress;
+
+    // derived (NaN where undefined)
+    std::vector<double> gammaDot, p, tau, mu, I, pStar, pgStar, Bo, etaStar;
+    std::vector<std::int8_t> included, bandCentre, criticalState;
+    std::vector<double> gammaDotMax;     //!< [nz]
+    double pMean = 0;
+    double globalBondNumber = 0;         //!< Bo_g, Eq. (Bo_g)
+    std::size_t nCentre = 0, nCritical = 0, nIncluded = 0;
+};
+
+//- Coarse-grain the snapshots of one file; throws with the file name
+CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings);
+
+//- Derived quantities and band flags from the fields (called by
+//  coarseGrain(); public for tests and for re-deriving with new settings)
+void deriveRheology(CgResult& res);
+
+} // namespace calibration
+} // namespace demcore

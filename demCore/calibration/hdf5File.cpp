@@ -1,0 +1,596 @@
+#include "hdf5File.hpp"
+
+#include <stdexcept>
+
+namespace demcore
+{
+namespace calibration
+{
+
+namespace
+{
+
+void closeAny(hid_t id)
+{
+    if (id < 0)
+    {
+        return;
+    }
+    switch (H5Iget_type(id))
+    {
+        case H5I_FILE: H5Fclose(id); break;
+        case H5I_GROUP: H5Gclose(id); break;
+        case H5I_DATASET: H5Dclose(id); break;
+        case H5I_DATASPACE: H5Sclose(id); break;
+        case H5I_DATATYPE: H5Tclose(id); break;
+        case H5I_ATTR: H5Aclose(id); break;
+        default: break;
+    }
+}
+
+// Silence HDF5's own error stack printing once: errors become exceptions
+struct QuietHdf5
+{
+    QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+
+void quiet()
+{
+    static QuietHdf5 q;
+    (void)q;
+}
+
+} // namespace
+
+
+H5Id& H5Id::operator=(H5Id&& o) noexcept
+{
+    if (this != &o)
+    {
+        closeAny(id_);
+        id_ = o.id_;
+        o.id_ = -1;
+    }
+    return *this;
+}
+
+H5Id::~H5Id()
+{
+    closeAny(id_);
+}
+
+
+H5File::H5File(const std::string& path, hid_t id)
+:
+    path_(path),
+    file_(id)
+{}
+
+H5File H5File::openRead(const std::string& path)
+{
+    quiet();
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0)
+    {
+        throw std::runtime_error
+        (
+            "cannot open HDF5 file '" + path + "' for reading"
+            " (missing, unreadable or not HDF5)"
+        );
+    }
+    return H5File(path, id);
+}
+
+H5File H5File::create(const std::string& path)
+{
+    quiet();
+    const hid_t id =
+        H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id < 0)
+    {
+        throw std::runtime_error("cannot create HDF5 file '" + path + "'");
+    }
+    return H5File(path, id);
+}
+
+void H5File::fail(const std::string& what) const
+{
+    throw std::runtime_error("HDF5 file '" + path_ + "': " + what);
+}
+
+bool H5File::exists(const std::string& object) const
+{
+    if (object == "/" || object.empty())
+    {
+        return true;
+    }
+    // check every prefix, as H5Lexists requires
+    std::size_t pos = 0;
+    while (true)
+    {
+        pos = object.find('/', pos + 1);
+        const std::string prefix = object.substr(0, pos);
+        if (H5Lexists(id(), prefix.c_str(), H5P_DEFAULT) <= 0)
+        {
+            return false;
+        }
+        if (pos == std::string::npos)
+        {
+            return true;
+        }
+    }
+}
+
+std::vector<std::string> H5File::members(const std::string& group) const
+{
+    H5Id g(H5Gopen2(id(), group.c_str(), H5P_DEFAULT));
+    if (!g.valid())
+    {
+        fail("no group '" + group + "'");
+    }
+    H5G_info_t info;
+    H5Gget_info(g.get(), &info);
+    std::vector<std::string> names;
+    names.reserve(info.nlinks);
+    for (hsize_t i = 0; i < info.nlinks; ++i)
+    {
+        const ssize_t n = H5Lget_name_by_idx
+        (
+            g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0,
+            H5P_DEFAULT
+        );
+        std::string name(static_cast<std::size_t>(n), '\0');
+        H5Lget_name_by_idx
+        (
+            g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, &name[0],
+            static_cast<std::size_t>(n) + 1, H5P_DEFAULT
+        );
+        names.push_back(name);
+    }
+    return names;
+}
+
+std::vector<std::string> H5File::attributeNames(const std::string& object) const
+{
+    H5Id o(H5Oopen(id(), object.c_str(), H5P_DEFAULT));
+    if (!o.valid())
+    {
+        fail("no object '" + object + "'");
+    }
+    H5O_info_t info;
+    H5Oget_info2(o.get(), &info, H5O_INFO_NUM_ATTRS);
+    std::vector<std::string> names;
+    for (hsize_t i = 0; i < info.num_attrs; ++i)
+    {
+        H5Id a(H5Aopen_by_idx
+        (
+            o.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT,
+            H5P_DEFAULT
+        ));
+        const ssize_t n = H5Aget_name(a.get(), 0, nullptr);
+        std::string name(static_cast<std::size_t>(n), '\0');
+        H5Aget_name(a.get(), static_cast<std::size_t>(n) + 1, &name[0]);
+        names.push_back(name);
+    }
+    return names;
+}
+
+bool H5File::hasAttribute
+(
+    const std::string& object,
+    const std::string& name
+) const
+{
+    if (!exists(object))
+    {
+        return false;
+    }
+    return H5Aexists_by_name(id(), object.c_str(), name.c_str(), H5P_DEFAULT)
+        > 0;
+}
+
+bool H5File::attributeIsString
+(
+    const std::string& object,
+    const std::string& name
+) const
+{
+    H5Id a(H5Aopen_by_name
+    (
+        id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT
+    ));
+    if (!a.valid())
+    {
+        fail("no attribute '" + name + "' on '" + object + "'");
+    }
+    H5Id t(H5Aget_type(a.get()));
+    return H5Tget_class(t.get()) == H5T_STRING;
+}
+
+std::vector<double> H5File::readAttributeNumbers
+(
+    const std::string& object,
+    const std::string& name
+) const
+{
+    H5Id a(H5Aopen_by_name
+    (
+        id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT
+    ));
+    if (!a.valid())
+    {
+        fail("no attribute '" + name + "' on '" + object + "'");
+    }
+    H5Id t(H5Aget_type(a.get()));
+    const H5T_class_t cls = H5Tget_class(t.get());
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER)
+    {
+        fail
+        (
+            "attribute '" + name + "' on '" + object + "' is not a number"
+        );
+    }
+    H5Id s(H5Aget_space(a.get()));
+    const hssize_t n = H5Sget_simple_extent_npoints(s.get());
+    std::vector<double> v(static_cast<std::size_t>(n));
+    if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data()) < 0)
+    {
+        fail("cannot read attribute '" + name + "' on '" + object + "'");
+    }
+    return v;
+}
+
+double H5File::readAttributeDouble
+(
+    const std::string& object,
+    const std::string& name
+) const
+{
+    const std::vector<double> v = readAttributeNumbers(object, name);
+    if (v.size() != 1)
+    {
+        fail
+        (
+            "attribute '" + name + "' on '" + object
+          + "' has " + std::to_string(v.size()) + " values, expected 1"
+        );
+    }
+    return v[0];
+}
+
+std::string H5File::readAttributeString
+(
+    const std::string& object,
+    const std::string& name
+) const
+{
+    H5Id a(H5Aopen_by_name
+    (
+        id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT
+    ));
+    if (!a.valid())
+    {
+        fail("no attribute '" + name + "' on '" + object + "'");
+    }
+    H5Id t(H5Aget_type(a.get()));
+    if (H5Tget_class(t.get()) != H5T_STRING)
+    {
+        fail("attribute '" + name + "' on '" + object + "' is not a string");
+    }
+    if (H5Tis_variable_str(t.get()) > 0)
+    {
+        H5Id mt(H5Tcopy(H5T_C_S1));
+        H5Tset_size(mt.get(), H5T_VARIABLE);
+        char* buf = nullptr;
+        if (H5Aread(a.get(), mt.get(), &buf) < 0)
+        {
+            fail("cannot read string attribute '" + name + "'");
+        }
+        std::string s = buf ? buf : "";
+        H5free_memory(buf);
+        return s;
+    }
+    const std::size_t n = H5Tget_size(t.get());
+    std::string s(n, '\0');
+    H5Id mt(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mt.get(), n);
+    if (H5Aread(a.get(), mt.get(), &s[0]) < 0)
+    {
+        fail("cannot read string attribute '" + name + "'");
+    }
+    const std::size_t end = s.find('\0');
+    if (end != std::string::npos)
+    {
+        s.resize(end);
+    }
+    return s;
+}
+
+template<class T>
+H5Array<T> H5File::readNumeric(const std::string& dataset, hid_t memType) const
+{
+    H5Id d(H5Dopen2(id(), dataset.c_str(), H5P_DEFAULT));
+    if (!d.valid())
+    {
+        fail("no dataset '" + dataset + "'");
+    }
+    H5Id s(H5Dget_space(d.get()));
+    const int rank = H5Sget_simple_extent_ndims(s.get());
+    H5Array<T> a;
+    a.shape.resize(static_cast<std::size_t>(rank));
+    H5Sget_simple_extent_dims(s.get(), a.shape.data(), nullptr);
+    hsize_t n = 1;
+    for (hsize_t e : a.shape)
+    {
+        n *= e;
+    }
+    a.values.resize(static_cast<std::size_t>(n));
+    if (n > 0 && H5Dread(d.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                         a.values.data()) < 0)
+    {
+        fail("cannot read dataset '" + dataset + "' as the requested type");
+    }
+    return a;
+}
+
+H5Array<double> H5File::readDouble(const std::string& dataset) const
+{
+    return readNumeric<double>(dataset, H5T_NATIVE_DOUBLE);
+}
+
+H5Array<std::int64_t> H5File::readInt64(const std::string& dataset) const
+{
+    return readNumeric<std::int64_t>(dataset, H5T_NATIVE_INT64);
+}
+
+H5Array<std::int32_t> H5File::readInt32(const std::string& dataset) const
+{
+    return readNumeric<std::int32_t>(dataset, H5T_NATIVE_INT32);
+}
+
+H5Array<std::int8_t> H5File::readInt8(const std::string& dataset) const
+{
+    return readNumeric<std::int8_t>(dataset, H5T_NATIVE_INT8);
+}
+
+std::vector<std::string> H5File::readStrings(const std::string& dataset) const
+{
+    H5Id d(H5Dopen2(id(), dataset.c_str(), H5P_DEFAULT));
+    if (!d.valid())
+    {
+        fail("no dataset '" + dataset + "'");
+    }
+    H5Id t(H5Dget_type(d.get()));
+    H5Id s(H5Dget_space(d.get()));
+    const hssize_t n = H5Sget_simple_extent_npoints(s.get());
+    std::vector<std::string> out;
+    if (n <= 0)
+    {
+        return out;
+    }
+    if (H5Tis_variable_str(t.get()) > 0)
+    {
+        std::vector<char*> buf(static_cast<std::size_t>(n), nullptr);
+        H5Id mt(H5Tcopy(H5T_C_S1));
+        H5Tset_size(mt.get(), H5T_VARIABLE);
+        H5Dread(d.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+        for (char* c : buf)
+        {
+            out.emplace_back(c ? c : "");
+        }
+        H5Dvlen_reclaim(mt.get(), s.get(), H5P_DEFAULT, buf.data());
+        return out;
+    }
+    const std::size_t len = H5Tget_size(t.get());
+    std::vector<char> buf(len*static_cast<std::size_t>(n), '\0');
+    H5Id mt(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mt.get(), len);
+    H5Dread(d.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+    for (hssize_t i = 0; i < n; ++i)
+    {
+        std::string str(&buf[static_cast<std::size_t>(i)*len], len);
+        const std::size_t end = str.find('\0');
+        if (end != std::string::npos)
+        {
+            str.resize(end);
+        }
+        out.push_back(str);
+    }
+    return out;
+}
+
+void H5File::createGroup(const std::string& group)
+{
+    if (exists(group))
+    {
+        return;
+    }
+    H5Id lcpl(H5Pcreate(H5P_LINK_CREATE));
+    H5Pset_create_intermediate_group(lcpl.get(), 1);
+    H5Id g(H5Gcreate2(id(), group.c_str(), lcpl.get(), H5P_DEFAULT,
+                      H5P_DEFAULT));
+    if (!g.valid())
+    {
+        fail("cannot create group '" + group + "'");
+    }
+}
+
+namespace
+{
+
+hid_t makeDataset
+(
+    hid_t file,
+    const std::string& name,
+    hid_t fileType,
+    const std::vector<hsize_t>& shape
+)
+{
+    H5Id space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(),
+                                nullptr));
+    H5Id lcpl(H5Pcreate(H5P_LINK_CREATE));
+    H5Pset_create_intermediate_group(lcpl.get(), 1);
+    return H5Dcreate2(file, name.c_str(), fileType, space.get(), lcpl.get(),
+                      H5P_DEFAULT, H5P_DEFAULT);
+}
+
+std::size_t count(const std::vector<hsize_t>& shape)
+{
+    std::size_t n = 1;
+    for (hsize_t e : shape)
+    {
+        n *= static_cast<std::size_t>(e);
+    }
+    return n;
+}
+
+} // namespace
+
+void H5File::writeDouble
+(
+    const std::string& dataset,
+    const std::vector<double>& v,
+    const std::vector<hsize_t>& shape
+)
+{
+    if (count(shape) != v.size())
+    {
+        fail("dataset '" + dataset + "': shape does not match the data");
+    }
+    H5Id d(makeDataset(id(), dataset, H5T_IEEE_F64LE, shape));
+    if (!d.valid() || H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                               H5P_DEFAULT, v.data()) < 0)
+    {
+        fail("cannot write dataset '" + dataset + "'");
+    }
+}
+
+void H5File::writeInt8
+(
+    const std::string& dataset,
+    const std::vector<std::int8_t>& v,
+    const std::vector<hsize_t>& shape
+)
+{
+    if (count(shape) != v.size())
+    {
+        fail("dataset '" + dataset + "': shape does not match the data");
+    }
+    H5Id d(makeDataset(id(), dataset, H5T_STD_I8LE, shape));
+    if (!d.valid() || H5Dwrite(d.get(), H5T_NATIVE_INT8, H5S_ALL, H5S_ALL,
+                               H5P_DEFAULT, v.data()) < 0)
+    {
+        fail("cannot write dataset '" + dataset + "'");
+    }
+}
+
+void H5File::writeStrings
+(
+    const std::string& dataset,
+    const std::vector<std::string>& v
+)
+{
+    H5Id t(H5Tcopy(H5T_C_S1));
+    H5Tset_size(t.get(), H5T_VARIABLE);
+    std::vector<const char*> ptr;
+    for (const std::string& s : v)
+    {
+        ptr.push_back(s.c_str());
+    }
+    H5Id d(makeDataset(id(), dataset, t.get(), {v.size()}));
+    if (!d.valid() || (!v.empty() && H5Dwrite(d.get(), t.get(), H5S_ALL,
+                                   H5S_ALL, H5P_DEFAULT, ptr.data()) < 0))
+    {
+        fail("cannot write dataset '" + dataset + "'");
+    }
+}
+
+namespace
+{
+
+void writeAttr
+(
+    const H5File& f,
+    const std::string& object,
+    const std::string& name,
+    hid_t fileType,
+    hid_t memType,
+    const void* data,
+    hsize_t n
+)
+{
+    H5Id o(H5Oopen(f.id(), object.c_str(), H5P_DEFAULT));
+    if (!o.valid())
+    {
+        throw std::runtime_error
+        (
+            "HDF5 file '" + f.path() + "': no object '" + object + "'"
+        );
+    }
+    if (H5Aexists(o.get(), name.c_str()) > 0)
+    {
+        H5Adelete(o.get(), name.c_str());
+    }
+    H5Id space(n == 0 ? H5Screate(H5S_SCALAR)
+                      : H5Screate_simple(1, &n, nullptr));
+    H5Id a(H5Acreate2(o.get(), name.c_str(), fileType, space.get(),
+                      H5P_DEFAULT, H5P_DEFAULT));
+    if (!a.valid() || H5Awrite(a.get(), memType, data) < 0)
+    {
+        throw std::runtime_error
+        (
+            "HDF5 file '" + f.path() + "': cannot write attribute '" + name
+          + "' on '" + object + "'"
+        );
+    }
+}
+
+} // namespace
+
+void H5File::writeAttribute
+(
+    const std::string& object,
+    const std::string& name,
+    double value
+)
+{
+    writeAttr(*this, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value,
+              0);
+}
+
+void H5File::writeAttribute
+(
+    const std::string& object,
+    const std::string& name,
+    std::int64_t value
+)
+{
+    writeAttr(*this, object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, 0);
+}
+
+void H5File::writeAttribute
+(
+    const std::string& object,
+    const std::string& name,
+    const std::string& value
+)
+{
+    H5Id t(H5Tcopy(H5T_C_S1));
+    H5Tset_size(t.get(), H5T_VARIABLE);
+    const char* p = value.c_str();
+    writeAttr(*this, object, name, t.get(), t.get(), &p, 0);
+}
+
+void H5File::writeAttribute
+(
+    const std::string& object,
+    const std::string& name,
+    const std::vector<double>& values
+)
+{
+    writeAttr(*this, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+              values.data(), values.size());
+}
+
+} // namespace calibration
+} // namespace demcore

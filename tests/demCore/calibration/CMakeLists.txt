@@ -1,0 +1,25 @@
+# GoogleTest suites of demCore's calibration (coarse-graining, fitting,
+# dictionary, campaigns). Added by demCore/calibration/CMakeLists.txt.
+include(GoogleTest)
+
+function(calibration_add_test name)
+    cmake_parse_arguments(arg "" "LABEL" "SOURCES" ${ARGN})
+    add_executable(${name} ${arg_SOURCES})
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wold-style-cast)
+    target_link_libraries(${name} PRIVATE demCoreCalibration
+                          GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+        DEMCORE_CALIBRATE_EXE="$<TARGET_FILE:demCoreCalibrate>"
+        GRANULAR_PROJECT_DIR="${CMAKE_CURRENT_LIST_DIR}/../../.."
+        CALIBRATION_SCRIPTS="${CMAKE_CURRENT_LIST_DIR}/../../../demCore/calibration/scripts")
+    add_dependencies(${name} demCoreCalibrate)
+    set(label calibration)
+    if(arg_LABEL)
+        set(label "calibration;${arg_LABEL}")
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+        PROPERTIES LABELS "${label}")
+endfunction()
+
+calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
