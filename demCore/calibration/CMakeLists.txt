@@ -33,9 +33,9 @@ add_library(demCoreCalibration STATIC
     cgKernel.cpp
     coarseGraining.cpp
     cgOutput.cpp
-#L
-#R
-#S
+    levenbergMarquardt.cpp
+    rheologyFit.cpp
+    shearBandFit.cpp
 #F
 #D
 #C

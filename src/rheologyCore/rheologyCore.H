@@ -13,5 +13,6 @@
 #include "correctionFunctions.H"
 #include "dimensionlessNumbers.H"
 #include "generalizedMuI.H"
+#include "flowAnalysis.H"
 
 #endif

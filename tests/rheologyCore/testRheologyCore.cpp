@@ -391,3 +391,49 @@ TEST(Validation, MaterialPropertiesRejected)
     EXPECT_THAT(validate(m), HasSubstr("'d' = 0 is out of range: allowed d > 0"));
     EXPECT_EQ(validate(MaterialProperties()), "");
 }
+
+
+// ---------------------------------------------------------------------------
+// Flow analysis of Sec. 5 and 6.1 (flowAnalysis.H)
+// ---------------------------------------------------------------------------
+
+TEST(FlowAnalysis, PowerLawByHand)
+{
+    // K I^(alpha - 1) with K = 0.01, alpha = 0: 0.01 / I
+    EXPECT_DOUBLE_EQ(powerLawViscosity(0.02, 0.01, 0.0), 0.5);
+    EXPECT_NEAR(powerLawViscosity(0.1, 5.6e-6, -1.0), 5.6e-4, 1e-16);
+}
+
+TEST(FlowAnalysis, ErfProfileLimitsAndCentre)
+{
+    EXPECT_DOUBLE_EQ(shearBandProfile(0.07, 0.5, 0.5, 0.07, 0.01), 0.5);
+    EXPECT_NEAR(shearBandProfile(1.0, 0.5, 0.5, 0.07, 0.01), 1.0, 1e-15);
+    EXPECT_NEAR(shearBandProfile(-1.0, 0.5, 0.5, 0.07, 0.01), 0.0, 1e-15);
+    // erf(1) = 0.8427007929497149
+    EXPECT_NEAR(shearBandProfile(0.08, 0.5, 0.5, 0.07, 0.01),
+                0.5 + 0.5*0.8427007929497149, 1e-14);
+}
+
+TEST(FlowAnalysis, CentreShearRateIsThePaperDefinitionOfTheProfile)
+{
+    // u_phi = 2 pi r Omega omega(r): gammaDot = 1/2 |du/dr - u/r|
+    //       = pi r^2 Omega |d omega/dr|, by central differences at r = R_c
+    const double A = 0.5, B = 0.5, Rc = 0.07, W = 0.012, Om = 0.01;
+    const double h = 1e-6;
+    auto u = [&](double r)
+    { return 2*pi*r*Om*shearBandProfile(r, A, B, Rc, W); };
+    const double dudr = (u(Rc + h) - u(Rc - h))/(2*h);
+    const double g = 0.5*std::abs(dudr - u(Rc)/Rc);
+    EXPECT_NEAR(shearBandCentreShearRate(B, Rc, W, Om).paper(), g, 1e-8*g);
+    // with B = 1/2 the paper's Eq. (s_r_max) is the same number
+    EXPECT_NEAR(shearBandMaximumShearRate(Rc, W, Om).paper(), g, 1e-8*g);
+}
+
+TEST(FlowAnalysis, WidthProfileByHand)
+{
+    EXPECT_DOUBLE_EQ(shearBandWidth(0.04, 0.02, 0.04, 0.6), 0.02);
+    EXPECT_DOUBLE_EQ(shearBandWidth(0.0, 0.02, 0.04, 0.6), 0.0);
+    // z = H/2: [1 - 1/4]^0.6 = 0.75^0.6
+    EXPECT_NEAR(shearBandWidth(0.02, 0.02, 0.04, 0.6),
+                0.02*std::pow(0.75, 0.6), 1e-15);
+}

@@ -23,3 +23,4 @@ function(calibration_add_test name)
 endfunction()
 
 calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
+calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)

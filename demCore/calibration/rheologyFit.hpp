@@ -1,0 +1,138 @@
+// demCore calibration: the paper's fitting sequence (Sec. 4 and 5) on
+// coarse-grained runs, calling the rheology core for every formula.
+//
+//   1. mu_I (mu_o, mu_inf, I_o), Eq. (mu(I)): dry runs, band centre,
+//      pg* >= pgStarBulk (f_g ~ 1 there), data mu / f_p(p*) against I.
+//      f_p (beta, pStar_o), Eq. (mu(I,P)), stays at the paper's values unless
+//      the data reach p* >= softnessSpan pStar_o; then it is fitted jointly
+//      (data mu against (I, p*)).
+//   2. f_g (aPrime, pgStar_o), Eq. (eq:smallp): dry runs, band centre, data
+//      mu / (mu_I f_p) against pg*.
+//   3. f_c (a), Eq. (mu): wet runs, band centre, mu / (mu_I f_p f_g) vs Bo.
+//   4. f_q (alpha_1, IStar), Eq. (mu(I,P)_small): dry runs, critical state
+//      (gammaDot > 0.1 gammaDot_max), p* > pStarCreepMin (the paper's
+//      Fig. nonlocal uses p* > 0.003), mu / (mu_I f_p f_g) against I.
+// CHOICE: the sequence is repeated nPasses times (default 3); from the
+// second pass on each stage divides its data by all the other factors at the
+// current coefficients (the first pass is the paper's, which neglects f_g at
+// pg* >= 10 and f_q at the band centre, a bias of about 2 % on mu_o).
+// Each stage is a Levenberg-Marquardt fit with standard errors from the
+// covariance. A stage tries its full parameter set first and falls back to
+// smaller sets (e.g. mu_o alone) when the data do not determine them
+// (too few points, singular covariance, relative standard error above
+// maxRelativeError, or a value at its bound); what was kept and why is in
+// the stage's message. Unfitted coefficients keep their start values (the
+// paper's appendix table by default).
+//
+// Also per run: the power law eta* = K I^(alpha - 1), Eq. (flowbehavior),
+// fitted in log space to band-centre data with p* >= pStarLarge (the
+// paper's Table 2 analogue), and the Sec. 6.1 shear-band analysis.
+#pragma once
+
+#include "coarseGraining.hpp"
+#include "shearBandFit.hpp"
+
+#include "rheologyCore.H"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace demcore
+{
+namespace calibration
+{
+
+namespace rh = granular::rheology;
+
+struct FitPoint
+{
+    std::size_t run = 0;
+    double r = 0, z = 0;
+    double I = 0, pStar = 0, pgStar = 0, Bo = 0, mu = 0, etaStar = 0;
+    bool centre = false, critical = false, dry = true;
+};
+
+struct FitSettings
+{
+    rh::Coefficients start;           //!< start and fixed values
+    double pgStarBulk = 10;
+    double pStarCreepMin = 0.003;
+    double pStarLarge = 0.006;
+    double softnessSpan = 0.1;
+    double maxRelativeError = 1.0;
+    std::size_t minPointsPerParameter = 3;
+    int nPasses = 3;                  //!< 1: the paper's single pass
+};
+
+struct StageResult
+{
+    std::string name;                 //!< mu_I, f_g, f_c, f_q
+    std::string formula;
+    std::vector<std::string> fitted;  //!< keys fitted
+    std::size_t nPoints = 0;
+    double residualStd = 0;
+    std::string message;
+    std::vector<double> x, y;         //!< the data used (x: stage variable)
+    std::vector<std::size_t> run;
+};
+
+struct CoefficientEstimate
+{
+    double value = 0;
+    double stdError = 0;
+    std::size_t nPoints = 0;
+    bool fitted = false;
+    std::string stage;
+};
+
+struct PowerLawFit
+{
+    bool fitted = false;
+    double K = 0, seK = 0, alphaMinus1 = 0, seAlphaMinus1 = 0;
+    std::size_t nPoints = 0;
+    std::string message;
+};
+
+struct RunSummary
+{
+    std::string source;
+    double surfaceTension = 0, BoG = 0, pMean = 0, rotationRate = 0;
+    rh::MaterialProperties material;
+    std::size_t nCentre = 0, nCritical = 0, nSnapshots = 0;
+    double tFirst = 0, tLast = 0;
+    std::string creatorVersion;
+    PowerLawFit powerLaw;
+    ShearBandAnalysis band;
+};
+
+struct FitReport
+{
+    rh::Coefficients coefficients;
+    std::array<CoefficientEstimate, rh::nCoefficientKeys> estimates;
+    std::vector<StageResult> stages;
+    std::vector<RunSummary> runs;
+    std::vector<FitPoint> points;
+    std::vector<std::string> messages;
+};
+
+//- The data points of the runs (included cells with finite mu, I, p > 0)
+std::vector<FitPoint> fitPoints(const std::vector<CgResult>& runs);
+
+//- The whole sequence; throws std::invalid_argument for no runs
+FitReport fitRheology
+(
+    const std::vector<CgResult>& runs,
+    const FitSettings& settings = FitSettings()
+);
+
+//- The power law of one run's points (used by fitRheology)
+PowerLawFit fitPowerLaw
+(
+    const std::vector<FitPoint>& points,
+    std::size_t run,
+    double pStarLarge
+);
+
+} // namespace calibration
+} // namespace demcore
