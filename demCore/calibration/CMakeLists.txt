@@ -36,8 +36,8 @@ add_library(demCoreCalibration STATIC
     levenbergMarquardt.cpp
     rheologyFit.cpp
     shearBandFit.cpp
-#F
-#D
+    fitOutput.cpp
+    coefficientDictionary.cpp
 #C
     calibrationCommands.cpp
 )
@@ -65,9 +65,11 @@ add_executable(demCoreCalibrate calibrateMain.cpp)
 target_link_libraries(demCoreCalibrate PRIVATE demCoreCalibration)
 target_compile_options(demCoreCalibrate PRIVATE -Wall -Wextra -Wold-style-cast)
 
-# GoogleTest suites in tests/demCore/calibration
+# GoogleTest suites in tests/demCore/calibration: inside demCore they are
+# added by tests/demCore/CMakeLists.txt (one folder per component); on our
+# own we add them here
 set(_calibTests ${CMAKE_CURRENT_LIST_DIR}/../../tests/demCore/calibration)
-if(EXISTS ${_calibTests}/CMakeLists.txt)
+if(DEMCORE_CALIBRATION_STANDALONE AND EXISTS ${_calibTests}/CMakeLists.txt)
     find_package(GTest)
     if(GTest_FOUND)
         add_subdirectory(${_calibTests} ${CMAKE_CURRENT_BINARY_DIR}/tests)

@@ -2,11 +2,17 @@
 
 #include "cgOutput.hpp"
 #include "coarseGraining.hpp"
+#include "coefficientDictionary.hpp"
+#include "fitOutput.hpp"
+#include "rheologyFit.hpp"
+
+#include <cstdlib>
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -196,12 +202,169 @@ void addCg(CLI::App& app)
     });
 }
 
+//- A cg.h5 file or a run folder holding one
+std::string cgPath(const std::string& arg)
+{
+    const fs::path p(arg);
+    if (fs::is_directory(p))
+    {
+        const fs::path f = p/"cg.h5";
+        if (!fs::exists(f))
+        {
+            throw std::runtime_error
+            (
+                "folder '" + arg + "' has no cg.h5 (run demCore cg first)"
+            );
+        }
+        return f.string();
+    }
+    if (!fs::exists(p))
+    {
+        throw std::runtime_error("'" + arg + "' is neither a folder nor a file");
+    }
+    return p.string();
+}
+
+struct FitOptions
+{
+    std::vector<std::string> inputs;
+    std::string outDir = ".";
+    std::string dictionary = "granularCoefficients";
+    bool noPlots = false;
+    FitSettings s;
+};
+
+std::string fmt(double v, int prec = 4)
+{
+    std::ostringstream os;
+    os.precision(prec);
+    os << v;
+    return os.str();
+}
+
+void printReport(const FitReport& rep)
+{
+    const rh::Coefficients paper;
+    std::cout << "demCore fit: coefficients (value +- standard error, "
+                 "points, stage; paper appendix)\n";
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+        const CoefficientEstimate& e = rep.estimates[k];
+        std::cout << "  " << key.key << " = "
+                  << fmt(rep.coefficients.*(key.member), 6);
+        if (e.fitted)
+        {
+            std::cout << " +- " << fmt(e.stdError, 3) << " (" << e.nPoints
+                      << " points, " << e.stage << ")";
+        }
+        else
+        {
+            std::cout << " (fixed)";
+        }
+        std::cout << "; paper " << paper.*(key.member) << "\n";
+    }
+    for (const StageResult& st : rep.stages)
+    {
+        std::cout << "  stage " << st.name << ": " << st.message << "\n";
+    }
+    for (const std::string& m : rep.messages)
+    {
+        std::cout << "  note: " << m << "\n";
+    }
+    for (std::size_t k = 0; k < rep.runs.size(); ++k)
+    {
+        const RunSummary& r = rep.runs[k];
+        std::cout << "  run " << k << " " << r.source << ": sigma "
+                  << r.surfaceTension << " N/m, Bo_g " << fmt(r.BoG, 3);
+        if (r.powerLaw.fitted)
+        {
+            std::cout << ", alpha - 1 = " << fmt(r.powerLaw.alphaMinus1, 3)
+                      << " +- " << fmt(r.powerLaw.seAlphaMinus1, 2);
+        }
+        if (r.band.widthFitted)
+        {
+            std::cout << ", W_top = " << fmt(r.band.Wtop, 3) << " m, beta = "
+                      << fmt(r.band.beta, 3) << " +- "
+                      << fmt(r.band.seBeta, 2);
+        }
+        std::cout << "\n";
+    }
+}
+
+void addFit(CLI::App& app)
+{
+    auto o = std::make_shared<FitOptions>();
+    CLI::App* fit = app.add_subcommand
+    (
+        "fit",
+        "Fit the generalized rheology to coarse-grained runs; writes the "
+        "OpenFOAM dictionary granularCoefficients, fit.h5, CSV tables, plots"
+    );
+    fit->add_option("inputs", o->inputs, "cg.h5 files or run folders")
+        ->required();
+    fit->add_option("-o,--output-dir", o->outDir, "output folder")
+        ->default_val(".");
+    fit->add_option("--dictionary", o->dictionary, "dictionary file name")
+        ->default_val("granularCoefficients");
+    fit->add_flag("--no-plots", o->noPlots, "do not draw the PNG plots");
+    fit->add_option("--passes", o->s.nPasses,
+                    "passes of the fit sequence (1: the paper's single pass)")
+        ->default_val(3);
+    fit->add_option("--pg-star-bulk", o->s.pgStarBulk,
+                    "mu_I data: pg* at least")->default_val(10);
+    fit->add_option("--p-star-creep-min", o->s.pStarCreepMin,
+                    "f_q data: p* above")->default_val(0.003);
+    fit->add_option("--p-star-large", o->s.pStarLarge,
+                    "power law data: p* at least")->default_val(0.006);
+    fit->add_option("--softness-span", o->s.softnessSpan,
+                    "fit beta, pStar_o when max p* >= this x pStar_o")
+        ->default_val(0.1);
+    fit->add_option("--max-relative-error", o->s.maxRelativeError,
+                    "accept a coefficient when its standard error is below "
+                    "this x its value")->default_val(1.0);
+
+    fit->callback([o]()
+    {
+        guarded("fit", [&]()
+        {
+            std::vector<CgResult> runs;
+            for (const std::string& in : o->inputs)
+            {
+                runs.push_back(readCgH5(cgPath(in)));
+            }
+            const FitReport rep = fitRheology(runs, o->s);
+            fs::create_directories(o->outDir);
+            const fs::path dir(o->outDir);
+            writeCoefficientDictionary(rep, (dir/o->dictionary).string());
+            writeFitH5(rep, runs, (dir/"fit.h5").string());
+            writeFitCsv(rep, dir.string());
+            printReport(rep);
+            std::cout << "demCore fit: wrote " << (dir/o->dictionary).string()
+                      << ", fit.h5, coefficients.csv, points.csv, runs.csv, "
+                         "shearBand.csv in " << dir.string() << "\n";
+            if (!o->noPlots)
+            {
+                const std::string cmd = "/usr/bin/python3 '"
+                    DEMCORE_CALIBRATION_SCRIPTS "/plotCalibration.py' '"
+                    + (dir/"fit.h5").string() + "' '" + dir.string() + "'";
+                if (std::system(cmd.c_str()) != 0)
+                {
+                    std::cerr << "demCore fit: warning: the plots failed ("
+                              << cmd << "); the fit results are written\n";
+                }
+            }
+        });
+    });
+}
+
 } // namespace
 
 
 void addCalibrationCommands(CLI::App& app)
 {
     addCg(app);
+    addFit(app);
 }
 
 } // namespace demcore

@@ -118,14 +118,14 @@ double findWedgeAngle
 {
     double v = 0;
     std::string name;
-    if (f.parameter({"wedgeAngle", "geometry.wedgeAngle", "wedge_angle"}, v,
-                    &name))
+    if (f.parameter({"geometry.wedgeAngle"}, v, &name))
     {
-        how = "parameters attribute '" + name + "'";
-        if (v > 2*pi + 1e-9)     // given in degrees
-        {
-            v *= pi/180;
-        }
+        how = "parameters attribute '" + name + "' [deg]";
+        return v*pi/180;
+    }
+    if (f.parameter({"wedgeAngle"}, v, &name))
+    {
+        how = "parameters attribute '" + name + "' [rad]";
         return v;
     }
     double lo = 1e300, hi = -1e300;
@@ -214,9 +214,11 @@ std::string validate(const CgSettings& s)
     if (!(s.criticalFraction > 0 && s.criticalFraction <= s.centreFraction))
         return bad("criticalFraction", s.criticalFraction,
                    "0 < value <= centreFraction");
-    if (!(s.excludeRAbove > s.excludeRBelow))
+    if (!std::isnan(s.excludeRAbove) && !std::isnan(s.excludeRBelow)
+     && !(s.excludeRAbove > s.excludeRBelow))
         return bad("excludeRAbove", s.excludeRAbove, "> excludeRBelow");
-    if (!(s.excludeZAbove > s.excludeZBelow))
+    if (!std::isnan(s.excludeZAbove) && !std::isnan(s.excludeZBelow)
+     && !(s.excludeZAbove > s.excludeZBelow))
         return bad("excludeZAbove", s.excludeZAbove, "> excludeZBelow");
     return std::string();
 }
@@ -290,25 +292,61 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
     rh::MaterialProperties& mat = res.material;
     mat.d = 2*sumR/double(nFree);    // paper: d_p = <d>
     mat.rho = sumM/sumV;
+    // the engine's /parameters names (demCore run, SI except the angles in
+    // degrees), then short names (synthetic files)
     mat.k = requireParameter(file, settings.stiffness,
-        {"k", "normalStiffness", "stiffness", "contact.k"}, "--stiffness",
-        0, false);
+        {"contact.normalStiffness", "k"}, "--stiffness", 0, false);
     mat.g = requireParameter(file, settings.gravity,
-        {"g", "gravity", "gravity.g"}, "--gravity", 0, false);
+        {"physics.gravity", "g"}, "--gravity", 0, false);
     res.surfaceTension = requireParameter(file, settings.surfaceTension,
-        {"sigma", "surfaceTension", "liquidBridge.sigma"}, "--sigma", 0, true);
-    res.contactAngle = requireParameter(file, settings.contactAngle,
-        {"theta", "contactAngle", "liquidBridge.theta"}, "--contact-angle",
-        20*pi/180, true);
-    if (res.contactAngle > pi)   // given in degrees
+        {"liquidBridge.surfaceTension", "sigma"}, "--sigma", 0, true);
+    if (std::isnan(settings.surfaceTension)
+     && file.stringParameter("contact.adhesion") == "none")
     {
-        res.contactAngle *= pi/180;
+        res.surfaceTension = 0;     // no liquid bridges in this run
+    }
+    if (!std::isnan(settings.contactAngle))
+    {
+        res.contactAngle = settings.contactAngle;
+    }
+    else
+    {
+        double deg = 20;
+        res.contactAngle = file.parameter({"liquidBridge.contactAngle"}, deg)
+            ? deg*pi/180
+            : requireParameter(file, notSet, {"theta"}, "", 20*pi/180, true);
     }
     res.rotationRate = requireParameter(file, settings.rotationRate,
-        {"Omega", "rotationRate", "omega", "geometry.Omega"}, "--omega", 0,
-        true);
+        {"geometry.rotationRate", "Omega"}, "--omega", 0, true);
     res.fillHeight = requireParameter(file, settings.fillHeight,
-        {"fillHeight", "H", "geometry.fillHeight"}, "--fill-height", 0, true);
+        {"geometry.fillHeight", "fillHeight"}, "--fill-height", 0, true);
+
+    // the analysis region (see CgSettings)
+    {
+        CgSettings& rs = res.settings;
+        double Ri = 0, Ro = 0;
+        const bool geo = file.parameter({"geometry.innerRadius"}, Ri)
+                      && file.parameter({"geometry.outerRadius"}, Ro)
+                      && res.fillHeight > 0 && Ro > Ri;
+        const double d = mat.d;
+        const double fr = (0.045 - 0.0147)/(0.110 - 0.0147);
+        if (std::isnan(rs.excludeRBelow))
+            rs.excludeRBelow = geo ? Ri + fr*(Ro - Ri) : 0.045;
+        if (std::isnan(rs.excludeRAbove))
+            rs.excludeRAbove = geo ? Ro - (5.0/2.2)*d : 0.105;
+        if (std::isnan(rs.excludeZBelow))
+            rs.excludeZBelow = geo ? (4.0/2.2)*d : 0.004;
+        if (std::isnan(rs.excludeZAbove))
+            rs.excludeZAbove = geo ? res.fillHeight - (5.0/2.2)*d : 0.035;
+        const std::string m = validate(rs);
+        if (!m.empty())
+        {
+            throw std::invalid_argument
+            (
+                "snapshot file '" + file.path() + "': " + m
+            );
+        }
+    }
     mat.capillaryForceMax = rh::maximumCapillaryForce
     (
         res.surfaceTension, res.contactAngle, 0.5*mat.d

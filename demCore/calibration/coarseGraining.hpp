@@ -83,11 +83,17 @@ struct CgSettings
     double rotationRate = notSet;        //!< Omega [rev/s]
     double fillHeight = notSet;          //!< H [m]
 
-    // Analysis region (the paper's exclusion of walls and surface, Sec. 4)
-    double excludeRBelow = 0.045;
-    double excludeRAbove = 0.105;
-    double excludeZBelow = 0.004;
-    double excludeZAbove = 0.035;
+    // Analysis region (the paper's exclusion of walls and surface, Sec. 4:
+    // r < 0.045, r > 0.105, z < 0.004, z > 0.035 m). NaN: CHOICE, the
+    // paper's region scaled to the run's geometry when /parameters has it,
+    //   r > R_i + 0.318 (R_o - R_i),  r < R_o - 2.27 d,
+    //   z > 1.82 d,                   z < H - 2.27 d
+    // (exactly the paper's numbers for its cell, d = 2.2 mm), else the
+    // paper's absolute values
+    double excludeRBelow = notSet;
+    double excludeRAbove = notSet;
+    double excludeZBelow = notSet;
+    double excludeZAbove = notSet;
     double centreFraction = 0.8;     //!< shear-band centre: > 0.8 max(z)
     double criticalFraction = 0.1;   //!< critical state: > 0.1 max(z)
     double bedSolidFraction = 0.25;  //!< cells counted in p_mean of Bo_g

@@ -239,7 +239,6 @@ void runStage
         msg << "nothing fitted: coefficients kept";
     }
     sr.message = msg.str();
-    rep.messages.push_back(st.name + ": " + sr.message);
     rep.stages.push_back(sr);
 }
 

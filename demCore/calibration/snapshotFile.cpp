@@ -256,6 +256,16 @@ bool SnapshotFile::parameter
     return false;
 }
 
+std::string SnapshotFile::stringParameter(const std::string& name) const
+{
+    if (file_.hasAttribute("/parameters", name)
+     && file_.attributeIsString("/parameters", name))
+    {
+        return file_.readAttributeString("/parameters", name);
+    }
+    return std::string();
+}
+
 std::string SnapshotFile::configText() const
 {
     if (file_.hasAttribute("/parameters", "config"))

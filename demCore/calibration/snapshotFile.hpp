@@ -96,6 +96,9 @@ public:
         std::string* foundName = nullptr
     ) const;
 
+    //- A string /parameters attribute, or "" when absent
+    std::string stringParameter(const std::string& name) const;
+
     //- The resolved configuration text (/parameters attr "config"), or ""
     std::string configText() const;
 };

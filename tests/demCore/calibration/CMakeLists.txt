@@ -24,3 +24,4 @@ endfunction()
 
 calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
 calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)
+calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)

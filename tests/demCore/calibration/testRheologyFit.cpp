@@ -229,10 +229,14 @@ TEST(RheologyFit, NoWetRunAndNarrowInertialRange)
     {
         wetMsg |= m.find("no wet run") != std::string::npos;
         fpMsg |= m.find("beta and pStar_o fixed") != std::string::npos;
-        muMsg |= m.find("mu_I") == 0
-              && m.find("not determined by the data") != std::string::npos;
     }
     EXPECT_TRUE(wetMsg);
+    for (const StageResult& st : rep.stages)
+    {
+        muMsg |= st.name == "mu_I"
+              && st.message.find("not determined by the data")
+                 != std::string::npos;
+    }
     EXPECT_TRUE(muMsg);
     EXPECT_TRUE(fpMsg);
     for (const std::string& m : rep.messages) std::printf("  %s\n", m.c_str());
@@ -300,6 +304,10 @@ TEST(ShearBand, ErfProfilesAndWidthLawRecovered)
     cg.material = rh::MaterialProperties::paper(0);
     cg.rotationRate = 0.01;
     cg.fillHeight = 0.04;
+    cg.settings.excludeRBelow = 0.045;     // the paper's analysis region
+    cg.settings.excludeRAbove = 0.105;
+    cg.settings.excludeZBelow = 0.004;
+    cg.settings.excludeZAbove = 0.035;
     cg.nr = cg.nz = 47;
     for (std::size_t k = 0; k < 47; ++k)
     {

@@ -1,0 +1,310 @@
+#include "fitOutput.hpp"
+#include "cgOutput.hpp"
+#include "hdf5File.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+
+namespace demcore
+{
+namespace calibration
+{
+
+namespace
+{
+
+constexpr double pi = 3.14159265358979323846;
+
+std::vector<double> logspace(double a, double b, std::size_t n)
+{
+    std::vector<double> v(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        v[k] = a*std::pow(b/a, double(k)/double(n - 1));
+    }
+    return v;
+}
+
+template<class F>
+void curve(H5File& f, const std::string& g, const std::vector<double>& x,
+           F&& fn)
+{
+    std::vector<double> y;
+    for (double v : x) y.push_back(fn(v));
+    f.writeDouble(g + "/x", x, {x.size()});
+    f.writeDouble(g + "/y", y, {y.size()});
+}
+
+std::ofstream openCsv(const std::filesystem::path& p)
+{
+    std::ofstream os(p);
+    if (!os)
+    {
+        throw std::runtime_error("cannot write CSV file '" + p.string() + "'");
+    }
+    os << std::setprecision(10);
+    return os;
+}
+
+} // namespace
+
+
+void writeFitH5
+(
+    const FitReport& rep,
+    const std::vector<CgResult>& runs,
+    const std::string& path
+)
+{
+    H5File f = H5File::create(path);
+    f.writeAttribute("/", "layout", std::string("demCore-fit"));
+    f.writeAttribute("/", "layoutVersion", std::int64_t(1));
+    f.writeAttribute("/", "creator", std::string("demCore fit"));
+    f.writeAttribute("/", "creatorVersion", std::string(calibrationVersion()));
+
+    // coefficients, in the order of the core's key table
+    const rh::Coefficients paper;
+    std::vector<std::string> keys, stage;
+    std::vector<double> value, se, n, paperValue;
+    std::vector<std::int8_t> fitted;
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+        const CoefficientEstimate& e = rep.estimates[k];
+        keys.push_back(key.key);
+        value.push_back(rep.coefficients.*(key.member));
+        se.push_back(e.fitted ? e.stdError : 0.0);
+        n.push_back(double(e.nPoints));
+        fitted.push_back(e.fitted);
+        stage.push_back(e.stage);
+        paperValue.push_back(paper.*(key.member));
+    }
+    const hsize_t nk = keys.size();
+    f.writeStrings("/coefficients/key", keys);
+    f.writeDouble("/coefficients/value", value, {nk});
+    f.writeDouble("/coefficients/stdError", se, {nk});
+    f.writeDouble("/coefficients/nPoints", n, {nk});
+    f.writeInt8("/coefficients/fitted", fitted, {nk});
+    f.writeStrings("/coefficients/stage", stage);
+    f.writeDouble("/coefficients/paper", paperValue, {nk});
+    f.writeStrings("/messages", rep.messages);
+
+    // stage data and model curves (core functions)
+    const rh::Coefficients& c = rep.coefficients;
+    for (const StageResult& s : rep.stages)
+    {
+        const std::string g = "/stages/" + s.name;
+        f.createGroup(g);
+        f.writeAttribute(g, "formula", s.formula);
+        f.writeAttribute(g, "message", s.message);
+        f.writeAttribute(g, "nPoints", std::int64_t(s.nPoints));
+        f.writeAttribute(g, "residualStd", s.residualStd);
+        std::string fk;
+        for (const std::string& k : s.fitted) fk += (fk.empty() ? "" : " ") + k;
+        f.writeAttribute(g, "fitted", fk);
+        f.writeDouble(g + "/x", s.x, {s.x.size()});
+        f.writeDouble(g + "/y", s.y, {s.y.size()});
+        std::vector<double> run(s.run.begin(), s.run.end());
+        f.writeDouble(g + "/run", run, {run.size()});
+    }
+    curve(f, "/curves/mu_I", logspace(1e-6, 1, 200),
+          [&](double I) { return rh::inertialFriction(I, c); });
+    curve(f, "/curves/f_g", logspace(1e-2, 1e3, 200),
+          [&](double x) { return rh::smallPressureCorrection(x, c); });
+    curve(f, "/curves/f_c", logspace(1e-3, 1e2, 200),
+          [&](double x) { return rh::cohesionCorrection(x, c); });
+    curve(f, "/curves/f_q", logspace(1e-7, 1, 200),
+          [&](double x) { return rh::creepCorrection(x, c); });
+
+    // all points
+    {
+        const std::vector<FitPoint>& P = rep.points;
+        std::vector<double> run, r, z, I, ps, pg, Bo, mu, eta;
+        std::vector<std::int8_t> centre, critical;
+        for (const FitPoint& p : P)
+        {
+            run.push_back(double(p.run));
+            r.push_back(p.r); z.push_back(p.z); I.push_back(p.I);
+            ps.push_back(p.pStar); pg.push_back(p.pgStar); Bo.push_back(p.Bo);
+            mu.push_back(p.mu); eta.push_back(p.etaStar);
+            centre.push_back(p.centre); critical.push_back(p.critical);
+        }
+        const hsize_t np = P.size();
+        f.writeDouble("/points/run", run, {np});
+        f.writeDouble("/points/r", r, {np});
+        f.writeDouble("/points/z", z, {np});
+        f.writeDouble("/points/I", I, {np});
+        f.writeDouble("/points/pStar", ps, {np});
+        f.writeDouble("/points/pgStar", pg, {np});
+        f.writeDouble("/points/Bo", Bo, {np});
+        f.writeDouble("/points/mu", mu, {np});
+        f.writeDouble("/points/etaStar", eta, {np});
+        f.writeInt8("/points/centre", centre, {np});
+        f.writeInt8("/points/critical", critical, {np});
+    }
+
+    // per run
+    for (std::size_t k = 0; k < rep.runs.size(); ++k)
+    {
+        const RunSummary& rs = rep.runs[k];
+        char name[32];
+        std::snprintf(name, sizeof(name), "/runs/%04zu", k);
+        const std::string g = name;
+        f.createGroup(g);
+        f.writeAttribute(g, "source", rs.source);
+        f.writeAttribute(g, "surfaceTension", rs.surfaceTension);
+        f.writeAttribute(g, "globalBondNumber", rs.BoG);
+        f.writeAttribute(g, "pMean", rs.pMean);
+        f.writeAttribute(g, "rotationRate", rs.rotationRate);
+        f.writeAttribute(g, "d", rs.material.d);
+        f.writeAttribute(g, "k", rs.material.k);
+        f.writeAttribute(g, "rho", rs.material.rho);
+        const PowerLawFit& pl = rs.powerLaw;
+        f.writeAttribute(g, "powerLawFitted", std::int64_t(pl.fitted));
+        f.writeAttribute(g, "powerLawK", pl.K);
+        f.writeAttribute(g, "powerLawSeK", pl.seK);
+        f.writeAttribute(g, "powerLawAlphaMinus1", pl.alphaMinus1);
+        f.writeAttribute(g, "powerLawSeAlphaMinus1", pl.seAlphaMinus1);
+        f.writeAttribute(g, "powerLawPoints", std::int64_t(pl.nPoints));
+        f.writeAttribute(g, "powerLawMessage", pl.message);
+        if (pl.fitted)
+        {
+            curve(f, g + "/powerLawCurve", logspace(1e-4, 1, 100),
+                  [&](double I)
+                  { return rh::powerLawViscosity(I, pl.K,
+                                                 pl.alphaMinus1 + 1); });
+        }
+        const ShearBandAnalysis& b = rs.band;
+        const std::string sb = g + "/shearBand";
+        f.createGroup(sb);
+        f.writeAttribute(sb, "message", b.message);
+        f.writeAttribute(sb, "fillHeight", b.fillHeight);
+        f.writeAttribute(sb, "bulkDensity", b.bulkDensity);
+        f.writeAttribute(sb, "widthFitted", std::int64_t(b.widthFitted));
+        f.writeAttribute(sb, "Wtop", b.Wtop);
+        f.writeAttribute(sb, "seWtop", b.seWtop);
+        f.writeAttribute(sb, "beta", b.beta);
+        f.writeAttribute(sb, "seBeta", b.seBeta);
+        std::vector<double> cols[14];
+        for (const ShearBandRow& row : b.rows)
+        {
+            const double v[14] = {row.z, row.A, row.B, row.Rc, row.W, row.seA,
+                row.seB, row.seRc, row.seW, row.gammaDotMaxPredicted,
+                row.gammaDotMaxCg, row.pHydrostatic, row.IMax, row.etaStarMax};
+            for (int q = 0; q < 14; ++q) cols[q].push_back(v[q]);
+        }
+        const char* names[14] = {"z", "A", "B", "Rc", "W", "seA", "seB",
+            "seRc", "seW", "gammaDotMaxPredicted", "gammaDotMaxCg",
+            "pHydrostatic", "IMax", "etaStarMax"};
+        for (int q = 0; q < 14; ++q)
+        {
+            f.writeDouble(sb + "/" + names[q], cols[q], {cols[q].size()});
+        }
+        if (b.widthFitted)
+        {
+            std::vector<double> zz;
+            for (int q = 0; q <= 100; ++q) zz.push_back(b.fillHeight*q/100.0);
+            curve(f, sb + "/widthCurve", zz, [&](double z)
+                  { return rh::shearBandWidth(z, b.Wtop, b.fillHeight,
+                                              b.beta); });
+        }
+        // omega(r) profiles of the CG and the erf fits (core function)
+        if (k < runs.size() && runs[k].angularVelocity.size()
+                                   == runs[k].nr*runs[k].nz
+         && runs[k].rotationRate > 0)
+        {
+            const CgResult& cg = runs[k];
+            std::vector<double> om(cg.nr*cg.nz);
+            for (std::size_t q = 0; q < om.size(); ++q)
+            {
+                om[q] = cg.angularVelocity[q]/(2*pi*cg.rotationRate);
+            }
+            f.writeDouble(g + "/omega/r", cg.r, {cg.r.size()});
+            f.writeDouble(g + "/omega/z", cg.z, {cg.z.size()});
+            f.writeDouble(g + "/omega/omega", om, {cg.nz, cg.nr});
+            std::vector<double> fit;
+            for (const ShearBandRow& row : b.rows)
+                for (double r : cg.r)
+                    fit.push_back(rh::shearBandProfile(r, row.A, row.B,
+                                                       row.Rc, row.W));
+            f.writeDouble(g + "/omega/erfFit", fit, {b.rows.size(), cg.nr});
+        }
+    }
+}
+
+
+void writeFitCsv(const FitReport& rep, const std::string& folder)
+{
+    namespace fs = std::filesystem;
+    const fs::path dir(folder);
+    const rh::Coefficients paper;
+    {
+        std::ofstream os = openCsv(dir/"coefficients.csv");
+        os << "key,value,stdError,nPoints,fitted,stage,paper\n";
+        for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+        {
+            const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+            const CoefficientEstimate& e = rep.estimates[k];
+            os << key.key << "," << rep.coefficients.*(key.member) << ","
+               << (e.fitted ? e.stdError : 0.0) << "," << e.nPoints << ","
+               << int(e.fitted) << "," << e.stage << ","
+               << paper.*(key.member) << "\n";
+        }
+    }
+    {
+        std::ofstream os = openCsv(dir/"points.csv");
+        os << "run,r,z,I,pStar,pgStar,Bo,mu,etaStar,centre,critical\n";
+        for (const FitPoint& p : rep.points)
+        {
+            os << p.run << "," << p.r << "," << p.z << "," << p.I << ","
+               << p.pStar << "," << p.pgStar << "," << p.Bo << "," << p.mu
+               << "," << p.etaStar << "," << int(p.centre) << ","
+               << int(p.critical) << "\n";
+        }
+    }
+    {
+        std::ofstream os = openCsv(dir/"runs.csv");
+        os << "run,source,sigma,Bo_g,p_mean,Omega,nCentre,nCritical,"
+              "alphaMinus1,seAlphaMinus1,K,seK,powerLawPoints,W_top,seW_top,"
+              "beta_W,seBeta_W,fillHeight\n";
+        for (std::size_t k = 0; k < rep.runs.size(); ++k)
+        {
+            const RunSummary& r = rep.runs[k];
+            const PowerLawFit& pl = r.powerLaw;
+            const ShearBandAnalysis& b = r.band;
+            os << k << "," << r.source << "," << r.surfaceTension << ","
+               << r.BoG << "," << r.pMean << "," << r.rotationRate << ","
+               << r.nCentre << "," << r.nCritical << ",";
+            if (pl.fitted)
+                os << pl.alphaMinus1 << "," << pl.seAlphaMinus1 << "," << pl.K
+                   << "," << pl.seK;
+            else
+                os << ",,,";
+            os << "," << pl.nPoints << ",";
+            if (b.widthFitted)
+                os << b.Wtop << "," << b.seWtop << "," << b.beta << ","
+                   << b.seBeta;
+            else
+                os << ",,,";
+            os << "," << b.fillHeight << "\n";
+        }
+    }
+    {
+        std::ofstream os = openCsv(dir/"shearBand.csv");
+        os << "run,z,A,B,Rc,W,seRc,seW,gammaDotMaxPredicted,gammaDotMaxCg,"
+              "pHydrostatic,IMax,etaStarMax\n";
+        for (std::size_t k = 0; k < rep.runs.size(); ++k)
+            for (const ShearBandRow& row : rep.runs[k].band.rows)
+                os << k << "," << row.z << "," << row.A << "," << row.B << ","
+                   << row.Rc << "," << row.W << "," << row.seRc << ","
+                   << row.seW << "," << row.gammaDotMaxPredicted << ","
+                   << row.gammaDotMaxCg << "," << row.pHydrostatic << ","
+                   << row.IMax << "," << row.etaStarMax << "\n";
+    }
+}
+
+} // namespace calibration
+} // namespace demcore
