@@ -38,7 +38,7 @@ add_library(demCoreCalibration STATIC
     shearBandFit.cpp
     fitOutput.cpp
     coefficientDictionary.cpp
-#C
+    campaign.cpp
     calibrationCommands.cpp
 )
 add_library(demcore::calibration ALIAS demCoreCalibration)

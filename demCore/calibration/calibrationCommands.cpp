@@ -1,5 +1,6 @@
 #include "calibrationCommands.hpp"
 
+#include "campaign.hpp"
 #include "cgOutput.hpp"
 #include "coarseGraining.hpp"
 #include "coefficientDictionary.hpp"
@@ -358,6 +359,72 @@ void addFit(CLI::App& app)
     });
 }
 
+//- The engine's executable: this program when it is demCore, else a
+//  demCore next to it, else demCore on PATH
+std::string defaultDemCore()
+{
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+    {
+        if (self.filename() == "demCore") return self.string();
+        for (const fs::path& p : {self.parent_path()/"demCore",
+                                  self.parent_path().parent_path()/"demCore"})
+        {
+            if (fs::exists(p)) return p.string();
+        }
+    }
+    return "demCore";
+}
+
+void addCalibrate(CLI::App& app)
+{
+    struct Options
+    {
+        std::string campaign;
+        std::string output;
+        CalibrateOptions o;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cal = app.add_subcommand
+    (
+        "calibrate",
+        "Run a campaign (demCore/cases/quick.toml, paper.toml): the DEM runs "
+        "(resumable, in parallel), then cg and fit, the dictionary and plots"
+    );
+    cal->add_option("campaign", o->campaign,
+                    "campaign file, or the name of one in demCore/cases")
+        ->required();
+    cal->add_option("-o,--output", o->output,
+                    "campaign folder (default: the campaign's 'output')");
+    cal->add_flag("--dry-run", o->o.dryRun,
+                  "write the run configurations and print one command per "
+                  "run (for a scheduler); run nothing");
+    cal->add_option("-j,--jobs", o->o.jobs,
+                    "runs at a time (default: the campaign's, else cores / "
+                    "threadsPerRun)");
+    cal->add_option("--demcore", o->o.demCore,
+                    "the engine's executable (default: this demCore)");
+    cal->add_flag("--no-plots", o->o.noPlots, "do not draw the PNG plots");
+    cal->callback([o]()
+    {
+        guarded("calibrate", [&]()
+        {
+            std::string file = o->campaign;
+            if (!fs::exists(file))
+            {
+                const fs::path shipped =
+                    fs::path(DEMCORE_CALIBRATION_CASES)/(file + ".toml");
+                if (fs::exists(shipped)) file = shipped.string();
+            }
+            const Campaign c = loadCampaign(file, o->output);
+            CalibrateOptions opt = o->o;
+            if (opt.demCore.empty()) opt.demCore = defaultDemCore();
+            if (calibrate(c, opt) != 0) throw CLI::RuntimeError(1);
+        });
+    });
+}
+
 } // namespace
 
 
@@ -365,6 +432,7 @@ void addCalibrationCommands(CLI::App& app)
 {
     addCg(app);
     addFit(app);
+    addCalibrate(app);
 }
 
 } // namespace demcore

@@ -1,0 +1,558 @@
+#include "campaign.hpp"
+#include "cgOutput.hpp"
+#include "coefficientDictionary.hpp"
+#include "fitOutput.hpp"
+
+#include <toml.hpp>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace demcore
+{
+namespace calibration
+{
+
+namespace
+{
+
+[[noreturn]] void bad(const std::string& file, const std::string& what)
+{
+    throw std::runtime_error("campaign file '" + file + "': " + what);
+}
+
+void checkKeys
+(
+    const std::string& file,
+    const toml::value& table,
+    const std::string& section,
+    const std::set<std::string>& allowed
+)
+{
+    for (const auto& kv : table.as_table())
+    {
+        if (!allowed.count(kv.first))
+        {
+            std::string list;
+            for (const std::string& a : allowed)
+                list += (list.empty() ? "" : ", ") + a;
+            bad(file, "unknown key '" + kv.first + "' in [" + section
+                + "]: allowed " + list);
+        }
+    }
+}
+
+double number(const toml::value& v, const std::string& file,
+              const std::string& key)
+{
+    if (v.is_floating()) return v.as_floating();
+    if (v.is_integer()) return double(v.as_integer());
+    bad(file, "key '" + key + "' must be a number");
+}
+
+std::string readText(const fs::path& p)
+{
+    std::ifstream in(p);
+    std::ostringstream os;
+    os << in.rdbuf();
+    return os.str();
+}
+
+std::string quote(const std::string& s)
+{
+    if (s.find_first_of(" '\"\\$") == std::string::npos) return s;
+    std::string q = "'";
+    for (char c : s)
+    {
+        if (c == '\'') q += "'\\''";
+        else q += c;
+    }
+    return q + "'";
+}
+
+std::string joinCmd(const std::vector<std::string>& argv)
+{
+    std::string s;
+    for (const std::string& a : argv) s += (s.empty() ? "" : " ") + quote(a);
+    return s;
+}
+
+// Spawn argv with stdout and stderr to log; returns the pid
+pid_t spawnLogged(const std::vector<std::string>& argv, const fs::path& log)
+{
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(),
+                                     O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(),
+                                environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0)
+    {
+        throw std::runtime_error("cannot start '" + argv[0] + "': "
+                                 + std::string(std::strerror(rc)));
+    }
+    return pid;
+}
+
+int waitFor(pid_t pid)
+{
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+    {
+        if (errno != EINTR) return -1;
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string tail(const fs::path& log, std::size_t lines)
+{
+    std::ifstream in(log);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(in, l);) all.push_back(l);
+    std::string out;
+    for (std::size_t k = all.size() > lines ? all.size() - lines : 0;
+         k < all.size(); ++k)
+        out += "    " + all[k] + "\n";
+    return out;
+}
+
+// The base config with the run's overrides (and an absolute packing path)
+std::string runConfigText
+(
+    const Campaign& c,
+    const CampaignRun& r,
+    const std::string& packing
+)
+{
+    toml::value base = toml::parse(c.base);
+    auto set = [&](const std::string& dotted, const toml::value& v)
+    {
+        const std::size_t dot = dotted.find('.');
+        if (dot == std::string::npos)
+        {
+            bad(c.file, "run '" + r.name + "': override '" + dotted
+                + "' must be 'section.key'");
+        }
+        const std::string sec = dotted.substr(0, dot);
+        const std::string key = dotted.substr(dot + 1);
+        if (!base.contains(sec))
+        {
+            base.as_table()[sec] = toml::table();
+        }
+        base.as_table()[sec].as_table()[key] = v;
+    };
+    const fs::path baseDir = fs::path(c.base).parent_path();
+    if (base.contains("preparation")
+     && base.at("preparation").contains("packing"))
+    {
+        const std::string p = base.at("preparation").at("packing").as_string().str;
+        if (!p.empty() && fs::path(p).is_relative())
+        {
+            set("preparation.packing", toml::value((baseDir/p).string()));
+        }
+    }
+    if (!packing.empty())
+    {
+        set("preparation.packing", toml::value(packing));
+    }
+    for (const auto& ov : r.overrides)
+    {
+        set(ov.first, ov.second);
+    }
+    std::ostringstream os;
+    os << "# generated by demCore calibrate from " << c.file << ", run "
+       << r.name << "\n" << std::setprecision(17) << base;
+    return os.str();
+}
+
+} // namespace
+
+
+double paperGlobalBondNumber(double sigma)
+{
+    // Eq. (Surf) and Eq. (Bol)
+    static const double s[] = {0, 0.01, 0.02, 0.04, 0.06, 0.10, 0.20, 0.30,
+                               0.40, 0.50};
+    static const double b[] = {0, 0.06, 0.12, 0.24, 0.36, 0.60, 1.28, 1.94,
+                               2.54, 3.46};
+    for (std::size_t k = 0; k < 10; ++k)
+    {
+        if (std::abs(sigma - s[k]) < 1e-9) return b[k];
+    }
+    return -1;
+}
+
+
+Campaign loadCampaign(const std::string& path, const std::string& outputOverride)
+{
+    if (!fs::exists(path))
+    {
+        throw std::runtime_error("campaign file '" + path + "' not found");
+    }
+    toml::value t;
+    try
+    {
+        t = toml::parse(path);
+    }
+    catch (const std::exception& e)
+    {
+        bad(path, std::string("not valid TOML: ") + e.what());
+    }
+    Campaign c;
+    c.file = fs::absolute(path).string();
+    const fs::path dir = fs::path(c.file).parent_path();
+    checkKeys(path, t, "top level", {"campaign", "cg", "fit", "runs"});
+    if (!t.contains("campaign")) bad(path, "no [campaign] table");
+    const toml::value& cp = t.at("campaign");
+    checkKeys(path, cp, "campaign", {"base", "output", "threadsPerRun", "jobs",
+        "sharedPacking", "description", "estimatedWallHours"});
+    if (!cp.contains("base")) bad(path, "[campaign] needs 'base' (the engine "
+                                        "configuration)");
+    c.base = fs::absolute(dir/cp.at("base").as_string().str).string();
+    if (!fs::exists(c.base))
+    {
+        bad(path, "base configuration '" + c.base + "' not found");
+    }
+    const std::string out = !outputOverride.empty() ? outputOverride
+        : toml::find_or<std::string>(cp, "output",
+                                     fs::path(path).stem().string());
+    c.output = fs::absolute(out).string();
+    c.threadsPerRun = static_cast<int>(
+        toml::find_or<toml::integer>(cp, "threadsPerRun", 1));
+    c.jobs = static_cast<int>(toml::find_or<toml::integer>(cp, "jobs", 0));
+    c.sharedPacking = toml::find_or<bool>(cp, "sharedPacking", true);
+    c.description = toml::find_or<std::string>(cp, "description", "");
+    if (cp.contains("estimatedWallHours"))
+        c.estimatedWallHours = number(cp.at("estimatedWallHours"), path,
+                                      "estimatedWallHours");
+    if (c.threadsPerRun < 1)
+        bad(path, "threadsPerRun = " + std::to_string(c.threadsPerRun)
+            + " is out of range: allowed >= 1");
+    if (c.jobs < 0)
+        bad(path, "jobs = " + std::to_string(c.jobs)
+            + " is out of range: allowed >= 0 (0: cores / threadsPerRun)");
+
+    if (t.contains("cg"))
+    {
+        const toml::value& g = t.at("cg");
+        checkKeys(path, g, "cg", {"tStart", "tEnd", "stride", "nr", "nz",
+            "kernel", "width", "cutoff", "excludeR", "excludeZ"});
+        CgSettings& s = c.cg;
+        if (g.contains("tStart")) s.tStart = number(g.at("tStart"), path, "tStart");
+        if (g.contains("tEnd")) s.tEnd = number(g.at("tEnd"), path, "tEnd");
+        if (g.contains("stride"))
+            s.stride = static_cast<std::size_t>(g.at("stride").as_integer());
+        if (g.contains("nr"))
+            s.nr = static_cast<std::size_t>(g.at("nr").as_integer());
+        if (g.contains("nz"))
+            s.nz = static_cast<std::size_t>(g.at("nz").as_integer());
+        if (g.contains("kernel"))
+            s.kernel = kernelTypeFromName(g.at("kernel").as_string().str);
+        if (g.contains("width")) s.width = number(g.at("width"), path, "width");
+        if (g.contains("cutoff"))
+            s.cutoff = number(g.at("cutoff"), path, "cutoff");
+        auto range = [&](const char* key, double& lo, double& hi)
+        {
+            if (!g.contains(key)) return;
+            const auto& a = g.at(key).as_array();
+            if (a.size() != 2) bad(path, std::string(key) + " needs 2 values");
+            lo = number(a[0], path, key);
+            hi = number(a[1], path, key);
+        };
+        range("excludeR", s.excludeRBelow, s.excludeRAbove);
+        range("excludeZ", s.excludeZBelow, s.excludeZAbove);
+        const std::string m = validate(s);
+        if (!m.empty()) bad(path, "[cg]: " + m);
+    }
+    if (t.contains("fit"))
+    {
+        const toml::value& f = t.at("fit");
+        checkKeys(path, f, "fit", {"passes", "pgStarBulk", "pStarCreepMin",
+            "pStarLarge", "softnessSpan", "maxRelativeError"});
+        FitSettings& s = c.fit;
+        if (f.contains("passes"))
+            s.nPasses = static_cast<int>(f.at("passes").as_integer());
+        if (f.contains("pgStarBulk"))
+            s.pgStarBulk = number(f.at("pgStarBulk"), path, "pgStarBulk");
+        if (f.contains("pStarCreepMin"))
+            s.pStarCreepMin = number(f.at("pStarCreepMin"), path, "pStarCreepMin");
+        if (f.contains("pStarLarge"))
+            s.pStarLarge = number(f.at("pStarLarge"), path, "pStarLarge");
+        if (f.contains("softnessSpan"))
+            s.softnessSpan = number(f.at("softnessSpan"), path, "softnessSpan");
+        if (f.contains("maxRelativeError"))
+            s.maxRelativeError = number(f.at("maxRelativeError"), path,
+                                        "maxRelativeError");
+    }
+    if (!t.contains("runs") || !t.at("runs").is_array()
+     || t.at("runs").as_array().empty())
+    {
+        bad(path, "no [[runs]]: a campaign needs at least one run");
+    }
+    std::set<std::string> names;
+    for (const toml::value& r : t.at("runs").as_array())
+    {
+        CampaignRun run;
+        if (!r.contains("name")) bad(path, "a [[runs]] entry has no 'name'");
+        run.name = r.at("name").as_string().str;
+        if (run.name.empty() || run.name.find('/') != std::string::npos
+         || !names.insert(run.name).second)
+        {
+            bad(path, "run name '" + run.name + "' is empty, has a '/', or "
+                "is used twice");
+        }
+        for (const auto& kv : r.as_table())
+        {
+            if (kv.first == "name") continue;
+            if (kv.first.find('.') == std::string::npos)
+            {
+                bad(path, "run '" + run.name + "': key '" + kv.first
+                    + "' must be a quoted \"section.key\" of the engine "
+                      "configuration");
+            }
+            run.overrides.emplace_back(kv.first, kv.second);
+        }
+        run.dir = (fs::path(c.output)/run.name).string();
+        run.config = (fs::path(run.dir)/"config.toml").string();
+        c.runs.push_back(run);
+    }
+    return c;
+}
+
+
+int calibrate(const Campaign& c, const CalibrateOptions& o)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    fs::create_directories(c.output);
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    int jobs = o.jobs > 0 ? o.jobs : c.jobs;
+    if (jobs <= 0) jobs = std::max(1, int(cores)/c.threadsPerRun);
+    const std::string exe = o.demCore.empty() ? "demCore" : o.demCore;
+    const std::string packing = c.sharedPacking
+        ? (fs::path(c.output)/"packing.h5").string() : std::string();
+
+    std::cout << "demCore calibrate: " << c.file << " -> " << c.output << "\n"
+              << "  " << c.runs.size() << " run(s), " << jobs
+              << " at a time, " << c.threadsPerRun << " thread(s) each";
+    if (c.estimatedWallHours > 0)
+        std::cout << "; documented estimate " << c.estimatedWallHours
+                  << " h wall on 2 cores";
+    std::cout << "\n";
+
+    // configurations (also for --dry-run)
+    std::vector<bool> fresh(c.runs.size(), false), skip(c.runs.size(), false);
+    for (std::size_t k = 0; k < c.runs.size(); ++k)
+    {
+        const CampaignRun& r = c.runs[k];
+        fs::create_directories(r.dir);
+        const std::string text = runConfigText(c, r, packing);
+        const bool exists = fs::exists(r.config);
+        const bool same = exists && readText(r.config) == text;
+        if (!same)
+        {
+            std::ofstream(r.config) << text;
+            fresh[k] = exists;   // a changed config: start over
+            fs::remove(fs::path(r.dir)/"run.done");
+        }
+        skip[k] = same && fs::exists(fs::path(r.dir)/"run.done");
+    }
+
+    std::vector<std::string> prepCmd = {exe, "prepare", c.base, "-o", packing,
+                                        "-t", std::to_string(c.threadsPerRun)};
+    auto runCmd = [&](std::size_t k)
+    {
+        std::vector<std::string> a = {exe, "run", c.runs[k].config, "-d",
+            c.runs[k].dir, "-t", std::to_string(c.threadsPerRun), "--log"};
+        if (fresh[k]) a.push_back("--fresh");
+        return a;
+    };
+    const fs::path fitDir = fs::path(c.output)/"fit";
+    if (o.dryRun)
+    {
+        std::cout << "# 1. the shared packing (once)\n";
+        if (c.sharedPacking) std::cout << joinCmd(prepCmd) << "\n";
+        std::cout << "# 2. the runs (independent; after 1)\n";
+        for (std::size_t k = 0; k < c.runs.size(); ++k)
+            std::cout << joinCmd(runCmd(k)) << "\n";
+        std::cout << "# 3. coarse-graining and fit (after 2)\n";
+        std::cout << "demCore calibrate " << quote(c.file) << " -o "
+                  << quote(c.output) << "   # skips finished runs\n";
+        return 0;
+    }
+
+    // 1. packing
+    if (c.sharedPacking && !fs::exists(packing))
+    {
+        const fs::path log = fs::path(c.output)/"log.prepare";
+        std::cout << "  preparing the shared packing: " << joinCmd(prepCmd)
+                  << "\n" << std::flush;
+        const int rc = waitFor(spawnLogged(prepCmd, log));
+        if (rc != 0 || !fs::exists(packing))
+        {
+            std::cerr << "demCore calibrate: packing preparation failed (exit "
+                      << rc << "), log " << log.string() << ":\n"
+                      << tail(log, 15);
+            return 1;
+        }
+    }
+
+    // 2. runs, jobs at a time
+    std::map<pid_t, std::size_t> running;
+    std::size_t next = 0, failed = 0;
+    auto finish = [&](pid_t pid, int rc)
+    {
+        const std::size_t k = running.at(pid);
+        running.erase(pid);
+        const fs::path log = fs::path(c.runs[k].dir)/"log.run";
+        if (rc == 0)
+        {
+            std::ofstream(fs::path(c.runs[k].dir)/"run.done") << "done\n";
+            std::cout << "  run " << c.runs[k].name << ": finished\n"
+                      << std::flush;
+        }
+        else
+        {
+            ++failed;
+            std::cerr << "  run " << c.runs[k].name << ": FAILED (exit " << rc
+                      << "), log " << log.string() << ":\n" << tail(log, 15);
+        }
+    };
+    while (next < c.runs.size() || !running.empty())
+    {
+        while (next < c.runs.size() && int(running.size()) < jobs)
+        {
+            const std::size_t k = next++;
+            if (skip[k])
+            {
+                std::cout << "  run " << c.runs[k].name
+                          << ": already finished, not redone\n";
+                continue;
+            }
+            const auto a = runCmd(k);
+            std::cout << "  run " << c.runs[k].name << ": " << joinCmd(a)
+                      << "\n" << std::flush;
+            running[spawnLogged(a, fs::path(c.runs[k].dir)/"log.run")] = k;
+        }
+        if (running.empty()) break;
+        int status = 0;
+        const pid_t pid = waitpid(-1, &status, 0);
+        if (pid < 0)
+        {
+            if (errno == EINTR) continue;
+            break;
+        }
+        if (!running.count(pid)) continue;
+        finish(pid, WIFEXITED(status) ? WEXITSTATUS(status)
+                                      : 128 + WTERMSIG(status));
+    }
+    if (failed > 0)
+    {
+        std::cerr << "demCore calibrate: " << failed << " run(s) failed; "
+                  << "rerun the same command to resume them\n";
+        return 1;
+    }
+
+    // 3. coarse-graining
+    std::vector<CgResult> cgs;
+    for (const CampaignRun& r : c.runs)
+    {
+        const SnapshotFile f((fs::path(r.dir)/"snapshots.h5").string());
+        CgResult res = coarseGrain(f, c.cg);
+        writeCgH5(res, (fs::path(r.dir)/"cg.h5").string());
+        writeCgCsv(res, (fs::path(r.dir)/"cg.csv").string());
+        std::cout << "  cg " << r.name << ": " << res.nSnapshots
+                  << " snapshots, " << res.nCentre << " centre / "
+                  << res.nCritical << " critical cells\n" << std::flush;
+        cgs.push_back(std::move(res));
+    }
+
+    // 4. fit, outputs
+    const FitReport rep = fitRheology(cgs, c.fit);
+    fs::create_directories(fitDir);
+    writeCoefficientDictionary(rep, (fitDir/"granularCoefficients").string());
+    writeFitH5(rep, cgs, (fitDir/"fit.h5").string());
+    writeFitCsv(rep, fitDir.string());
+    if (!o.noPlots)
+    {
+        const std::string cmd = "/usr/bin/python3 '" DEMCORE_CALIBRATION_SCRIPTS
+            "/plotCalibration.py' '" + (fitDir/"fit.h5").string() + "' '"
+            + fitDir.string() + "'";
+        if (std::system(cmd.c_str()) != 0)
+            std::cerr << "demCore calibrate: warning: plots failed (" << cmd
+                      << ")\n";
+    }
+
+    const rh::Coefficients paper;
+    std::cout << "\n  coefficients (value +- standard error [points, stage]; "
+                 "paper appendix):\n";
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+        const CoefficientEstimate& e = rep.estimates[k];
+        std::cout << "    " << std::left << std::setw(9) << key.key
+                  << std::setw(12) << rep.coefficients.*(key.member);
+        if (e.fitted)
+            std::cout << " +- " << std::setw(10) << e.stdError << " ["
+                      << e.nPoints << ", " << e.stage << "]";
+        else
+            std::cout << " (fixed)";
+        std::cout << "  paper " << paper.*(key.member) << "\n";
+    }
+    for (const StageResult& s : rep.stages)
+        std::cout << "    stage " << s.name << ": " << s.message << "\n";
+    for (const std::string& m : rep.messages)
+        std::cout << "    note: " << m << "\n";
+    std::cout << "\n  run            sigma [N/m]   Bo_g      paper Bo_g   "
+                 "alpha-1\n";
+    for (std::size_t k = 0; k < rep.runs.size(); ++k)
+    {
+        const RunSummary& r = rep.runs[k];
+        const double pb = paperGlobalBondNumber(r.surfaceTension);
+        std::cout << "  " << std::left << std::setw(14) << c.runs[k].name
+                  << " " << std::setw(13) << r.surfaceTension << " "
+                  << std::setw(9) << std::setprecision(3) << r.BoG << " "
+                  << std::setw(12) << (pb >= 0 ? std::to_string(pb).substr(0, 4)
+                                               : std::string("-"))
+                  << " ";
+        if (r.powerLaw.fitted)
+            std::cout << r.powerLaw.alphaMinus1 << " +- "
+                      << r.powerLaw.seAlphaMinus1;
+        std::cout << std::setprecision(6) << "\n";
+    }
+    const double wall = std::chrono::duration<double>(
+        std::chrono::steady_clock::now() - t0).count();
+    std::cout << "\ndemCore calibrate: done in " << std::setprecision(4) << wall
+              << " s wall; dictionary " << (fitDir/"granularCoefficients").string()
+              << "\n";
+    return 0;
+}
+
+} // namespace calibration
+} // namespace demcore

@@ -1,0 +1,82 @@
+// demCore calibration: campaigns (demCore calibrate CAMPAIGN).
+//
+// A campaign file (TOML, demCore/cases/quick.toml, paper.toml) names an
+// engine configuration (the base) and a list of runs, each a set of
+// overrides of the base's keys ("section.key" = value). calibrate
+//   1. writes every run's configuration, CAMPAIGN_DIR/<run>/config.toml;
+//   2. prepares one settled packing from the base (demCore prepare) that
+//      every run starts from (sharedPacking = true), unless present;
+//   3. runs `demCore run <config> -d <run dir>` for every run, each its own
+//      process, `jobs` at a time (default: cores / threadsPerRun), output in
+//      <run dir>/log.run; a run that finished (marker <run dir>/run.done
+//      with an unchanged config) is not redone, an interrupted one resumes
+//      from its checkpoint (the engine's own resume), a changed config
+//      starts fresh;
+//   4. coarse-grains every run ([cg] settings) and fits them all ([fit]),
+//      writing CAMPAIGN_DIR/fit/ (granularCoefficients, fit.h5, CSV, PNG),
+//      and prints each run's Bo_g next to the paper's Eq. (Bol) value.
+// --dry-run writes the configurations and prints one command per step
+// (packing, each run, cg, fit), so a scheduler can spread them.
+#pragma once
+
+#include "coarseGraining.hpp"
+#include "rheologyFit.hpp"
+
+#include <toml.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace demcore
+{
+namespace calibration
+{
+
+struct CampaignRun
+{
+    std::string name;
+    std::vector<std::pair<std::string, toml::value>> overrides;
+    std::string dir;
+    std::string config;
+};
+
+struct Campaign
+{
+    std::string file;
+    std::string base;            //!< absolute
+    std::string output;          //!< campaign folder, absolute
+    int threadsPerRun = 1;
+    int jobs = 0;                //!< 0: cores / threadsPerRun
+    bool sharedPacking = true;
+    std::string description;
+    double estimatedWallHours = 0;   //!< documented estimate (0: none)
+    CgSettings cg;
+    FitSettings fit;
+    std::vector<CampaignRun> runs;
+};
+
+//- Read and check a campaign file; output folder: outputOverride if not
+//  empty, else [campaign] output relative to the working directory
+Campaign loadCampaign
+(
+    const std::string& path,
+    const std::string& outputOverride = std::string()
+);
+
+struct CalibrateOptions
+{
+    bool dryRun = false;
+    int jobs = 0;                //!< overrides the campaign's when > 0
+    std::string demCore;         //!< the engine's executable
+    bool noPlots = false;
+};
+
+//- The whole campaign; returns 0 when every stage succeeded
+int calibrate(const Campaign& c, const CalibrateOptions& o);
+
+//- The paper's Eq. (Bol) Bo_g for a surface tension of Eq. (Surf), or -1
+double paperGlobalBondNumber(double surfaceTension);
+
+} // namespace calibration
+} // namespace demcore
