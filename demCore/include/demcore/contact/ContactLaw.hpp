@@ -1,0 +1,99 @@
+#pragma once
+// ContactLaw: the composer of the contact pipeline. It owns one part of each
+// kind (normal always; tangential, rolling, torsion, adhesion optional),
+// checks at construction that they fit together, and evaluates them in a
+// fixed order for one pair:
+//   1. adhesion state (bridge formed on contact, ruptured beyond s_c),
+//   2. if touching: normal f_n, tangential f_t (Coulomb with f_n), rolling
+//      and torsion torques (Coulomb with f_n),
+//      else: all springs are cleared (a new contact starts unloaded),
+//   3. force on i = (f_n - F_cap) n + f_t.
+// Compatibility rules (SetupError otherwise): rolling or torsion need the
+// tangential part (a rolling resistance without sliding friction would let
+// the sphere slide freely while resisting rolling, which no model here is
+// calibrated for); a bridge needs a positive rupture distance.
+#include "demcore/contact/ContactKinematics.hpp"
+#include "demcore/contact/NormalSpringDashpot.hpp"
+#include "demcore/contact/RollingResistance.hpp"
+#include "demcore/contact/TangentialCundallStrack.hpp"
+#include "demcore/contact/TorsionResistance.hpp"
+#include "demcore/contact/WillettBridge.hpp"
+#include <optional>
+#include <string>
+
+namespace demcore
+{
+
+class ContactLaw
+{
+public:
+    struct Parts
+    {
+        NormalSpringDashpot normal{120.0, 0.5e-3};
+        std::optional<TangentialCundallStrack> tangential;
+        std::optional<RollingResistance> rolling;
+        std::optional<TorsionResistance> torsion;
+        std::optional<WillettBridge> bridge;
+    };
+
+    explicit ContactLaw(Parts parts);
+
+    const Parts& parts() const { return p_; }
+    //- Largest surface separation at which the law can still act [m]
+    double interactionRange() const { return p_.bridge ? p_.bridge->ruptureDistance() : 0.0; }
+    bool adhesive() const { return p_.bridge.has_value(); }
+
+    //- Evaluate the pipeline for one pair (updates its history)
+    ContactForce evaluate(const ContactKinematics& c, ContactHistory& h) const
+    {
+        ContactForce out;
+        double fcap = 0.0;
+        if (p_.bridge && p_.bridge->update(h.bridge, c.overlap))
+        {
+            fcap = p_.bridge->force(-c.overlap, c.rBridge);
+            out.bridge = true;
+            out.interacting = true;
+        }
+        if (c.overlap > 0.0)
+        {
+            out.interacting = true;
+            const double fn = p_.normal.force(c);
+            out.force = (fn - fcap)*c.n;
+            if (p_.tangential)
+            {
+                const Vec3 ft = p_.tangential->force(c, fn, h.slide);
+                out.force += ft;
+                const Vec3 nxft = cross(c.n, ft);
+                out.torqueI = -c.leverI*nxft;
+                out.torqueJ = -c.leverJ*nxft;
+            }
+            if (p_.rolling)
+            {
+                const Vec3 m = p_.rolling->torque(c, fn, h.roll);
+                out.torqueI += m;
+                out.torqueJ -= m;
+            }
+            if (p_.torsion)
+            {
+                const Vec3 m = p_.torsion->torque(c, fn, h.twist);
+                out.torqueI += m;
+                out.torqueJ -= m;
+            }
+        }
+        else
+        {
+            h.slide = Vec3{};
+            h.roll = Vec3{};
+            h.twist = 0.0;
+            if (out.bridge) out.force = -fcap*c.n;
+        }
+        return out;
+    }
+
+    std::string describe() const;
+
+private:
+    Parts p_;
+};
+
+} // namespace demcore

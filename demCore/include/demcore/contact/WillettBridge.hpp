@@ -1,0 +1,55 @@
+#pragma once
+// WillettBridge: capillary liquid bridge (Willett et al. 2000, as in
+// MercuryDPM's LiquidBridgeWillet; physics.md section 3; paper Sec. 2):
+//     F_cap = 2 pi R sigma cos(theta) / (1 + 1.05 S + 2.5 S^2),
+//     S = s sqrt(R / V_b),
+// attractive (on i along -n), R = 2 R_i R_j/(R_i + R_j) (R_i at a wall),
+// s = surface separation; s <= 0 (overlap) gives the maximum
+// 2 pi R sigma cos(theta) (granular::rheology::maximumCapillaryForce).
+// Hysteresis: a bridge forms only on contact (overlap >= 0), acts while
+// s <= s_c = (1 + theta/2) V_b^(1/3) (Lian et al. 1993, theta in radians),
+// and is gone once s > s_c until the next contact.
+#include "demcore/contact/ContactKinematics.hpp"
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace demcore
+{
+
+class WillettBridge
+{
+public:
+    //- sigma [N/m], theta [rad], V_b [m^3]
+    WillettBridge(double surfaceTension, double contactAngle, double volume);
+
+    double surfaceTension() const { return sigma_; }
+    double contactAngle() const { return theta_; }
+    double volume() const { return volume_; }
+    double ruptureDistance() const { return rupture_; }
+
+    //- Update the bridge flag from the overlap; true while it acts
+    bool update(std::int8_t& bridge, double overlap) const
+    {
+        if (overlap >= 0.0) bridge = 1;
+        else if (-overlap > rupture_) bridge = 0;
+        return bridge != 0;
+    }
+
+    //- Magnitude of the attractive force [N] at surface separation s, radius R
+    double force(double separation, double radius) const
+    {
+        const double fmax = fmaxPerRadius_*radius;
+        if (separation <= 0.0) return fmax;
+        const double S = separation*std::sqrt(radius/volume_);
+        return fmax/(1.0 + 1.05*S + 2.5*S*S);
+    }
+
+    std::string describe() const;
+
+private:
+    double sigma_, theta_, volume_, rupture_;
+    double fmaxPerRadius_; //!< 2 pi sigma cos(theta)
+};
+
+} // namespace demcore

@@ -1,0 +1,62 @@
+#pragma once
+// Wall: a smooth geometric wall, axisymmetric about z or a horizontal plane:
+//   BottomPlane    z = position, particles above it,
+//   InnerCylinder  r = position, particles outside it (r > R),
+//   OuterCylinder  r = position, particles inside it (r < R).
+// The wall surface moves rigidly with the rotation rate about z (rad/s),
+// a bottom plane only where r > splitRadius (split-bottom cell).
+#include "demcore/core/Vec3.hpp"
+#include <cmath>
+#include <string>
+
+namespace demcore
+{
+
+class Wall
+{
+public:
+    enum Type { BottomPlane, InnerCylinder, OuterCylinder };
+
+    Wall(std::string name, Type type, double position, double rotationRate = 0.0,
+         double splitRadius = 0.0)
+        : name_(std::move(name)), type_(type), pos_(position), omega_(rotationRate),
+          split_(splitRadius)
+    {}
+
+    const std::string& name() const { return name_; }
+    Type type() const { return type_; }
+    double position() const { return pos_; }
+    double rotationRate() const { return omega_; }
+
+    //- Distance from x to the wall surface (positive on the particle side)
+    //  and the unit normal pointing from the wall to x
+    double distance(const Vec3& x, Vec3& n) const
+    {
+        if (type_ == BottomPlane) { n = {0, 0, 1}; return x.z - pos_; }
+        const double r = std::sqrt(x.x*x.x + x.y*x.y);
+        const Vec3 er = r > 0.0 ? Vec3{x.x/r, x.y/r, 0.0} : Vec3{1, 0, 0};
+        if (type_ == InnerCylinder) { n = er; return r - pos_; }
+        n = -er;
+        return pos_ - r;
+    }
+
+    //- Velocity of the wall surface at point p
+    Vec3 velocity(const Vec3& p) const
+    {
+        if (omega_ == 0.0) return {};
+        if (type_ == BottomPlane && p.x*p.x + p.y*p.y <= split_*split_) return {};
+        return {-omega_*p.y, omega_*p.x, 0.0};
+    }
+    //- Angular velocity of the wall at point p
+    Vec3 angularVelocity(const Vec3& p) const
+    {
+        return velocity(p).x == 0.0 && velocity(p).y == 0.0 ? Vec3{} : Vec3{0.0, 0.0, omega_};
+    }
+
+private:
+    std::string name_;
+    Type type_;
+    double pos_, omega_, split_;
+};
+
+} // namespace demcore

@@ -1,0 +1,78 @@
+#pragma once
+// NeighbourList: Verlet list with a skin, built through a cell grid (O(N)).
+// Periodic faces are handled by ghost copies made at build time only: a pair
+// is stored as (i, j, image) with i < j real indices and j seen from i
+// through the domain's transform images()[image]; the engine applies the
+// transform to j's current state at every step, so no ghost is updated
+// between builds. A pair's history (tangential spring, bridge flag) lives in
+// the frame of its first particle i and is carried over from the previous
+// list by key (i, j), so a pair that starts interacting across a face after a
+// wrap keeps its spring. Wall candidates are listed the same way.
+// The build is deterministic and independent of the thread count: each
+// thread scans a contiguous range of i and the parts are joined in order.
+#include "demcore/contact/ContactKinematics.hpp"
+#include "demcore/geometry/Domain.hpp"
+#include "demcore/particles/ParticleSet.hpp"
+#include <cstdint>
+#include <vector>
+
+namespace demcore
+{
+
+class NeighbourList
+{
+public:
+    struct Pair
+    {
+        std::int32_t i, j;
+        std::int32_t image;
+        ContactHistory h;
+    };
+    struct WallPair
+    {
+        std::int32_t i, wall;
+        ContactHistory h;
+    };
+
+    //- Build from the particles (already wrapped). extraRange: the largest
+    //  surface separation at which a pair is listed (interaction range plus
+    //  skin). Histories of the current lists are carried over.
+    void build(const ParticleSet& p, const Domain& d, double extraRange, int threads);
+
+    //- Replace the lists (restart): histories taken over at the next build
+    void restore(std::vector<Pair> pairs, std::vector<WallPair> wallPairs, std::size_t nParticles);
+
+    //- Largest squared displacement of a particle since the last build
+    double maxDisplacement2(const ParticleSet& p, int threads) const;
+
+    std::vector<Pair>& pairs() { return pairs_; }
+    const std::vector<Pair>& pairs() const { return pairs_; }
+    std::vector<WallPair>& wallPairs() { return walls_; }
+    const std::vector<WallPair>& wallPairs() const { return walls_; }
+
+    //- Pairs with i as first particle: [firstBegin(i), firstBegin(i+1))
+    std::size_t firstBegin(std::size_t i) const { return iStart_[i]; }
+    //- Pairs with i as second particle: secondPairs()[secondBegin(i) .. secondBegin(i+1))
+    std::size_t secondBegin(std::size_t i) const { return jStart_[i]; }
+    const std::vector<std::int32_t>& secondPairs() const { return jList_; }
+    //- Wall pairs of i: [wallBegin(i), wallBegin(i+1))
+    std::size_t wallBegin(std::size_t i) const { return wStart_[i]; }
+
+    std::size_t builds() const { return builds_; }
+    //- Are the lists indexed for n particles (built or restored)?
+    bool covers(std::size_t n) const { return iStart_.size() == n + 1; }
+    //- Forget lists and histories (after particles were added or removed)
+    void reset() { pairs_.clear(); walls_.clear(); iStart_.clear(); xRef_.clear(); }
+
+private:
+    void index(std::size_t n);
+
+    std::vector<Pair> pairs_;
+    std::vector<WallPair> walls_;
+    std::vector<std::size_t> iStart_, jStart_, wStart_;
+    std::vector<std::int32_t> jList_;
+    std::vector<Vec3> xRef_;
+    std::size_t builds_ = 0;
+};
+
+} // namespace demcore

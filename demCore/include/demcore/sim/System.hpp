@@ -1,0 +1,99 @@
+#pragma once
+// System: the DEM engine. Particles, a domain (periodic box or split-bottom
+// wedge), the contact laws (particle-particle and particle-wall), a Verlet
+// neighbour list, and the velocity-Verlet integrator for translation and
+// rotation:
+//   v += dt/2 F/m, w += dt/2 T/I, x += dt v      (free particles)
+//   x <- R_z(Omega dt) x, v = Omega e_z x x, w = Omega e_z  (kind 2, exact)
+//   [rebuild when a particle moved more than skin/2: wrap through periodic
+//    faces, rotate the histories of wrapped particles, search]
+//   F, T <- contact forces + m g
+//   v += dt/2 F/m, w += dt/2 T/I
+// Pair forces are computed in parallel into one record per pair and then
+// gathered per particle in a fixed order: no data race, and the result is
+// the same bit for bit for any thread count.
+#include "demcore/contact/ContactLaw.hpp"
+#include "demcore/geometry/Domain.hpp"
+#include "demcore/neighbours/NeighbourList.hpp"
+#include "demcore/particles/ParticleSet.hpp"
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace demcore
+{
+
+class System
+{
+public:
+    struct Settings
+    {
+        Vec3 gravity{0.0, 0.0, -9.81};
+        double dt = 1e-6;
+        double skin = 0.2e-3;        //!< Verlet skin [m]
+        double rotationRate = 0.0;   //!< Omega of kind-2 particles [rad/s]
+        int threads = 1;
+    };
+
+    //- Force record of one listed pair (in i's frame)
+    struct PairForce
+    {
+        Vec3 f, ti, tj;
+        std::int8_t flags = 0; //!< bit 0: interacting, bit 1: bridge
+    };
+
+    System(ParticleSet particles, std::shared_ptr<const Domain> domain,
+           ContactLaw law, ContactLaw wallLaw, Settings settings);
+
+    //- Build the neighbour list and compute the forces of the current state
+    void initialise();
+    //- One velocity-Verlet step
+    void step();
+    //- Ask for a neighbour-list build at the next step (checkpoints)
+    void requestRebuild() { forceRebuild_ = true; }
+
+    ParticleSet& particles() { return p_; }
+    const ParticleSet& particles() const { return p_; }
+    const Domain& domain() const { return *domain_; }
+    const ContactLaw& law() const { return law_; }
+    const ContactLaw& wallLaw() const { return wallLaw_; }
+    NeighbourList& neighbours() { return list_; }
+    const NeighbourList& neighbours() const { return list_; }
+    const std::vector<PairForce>& pairForces() const { return pf_; }
+    const std::vector<PairForce>& wallForces() const { return wf_; }
+    Settings& settings() { return s_; }
+    const Settings& settings() const { return s_; }
+
+    double time() const { return time_; }
+    std::int64_t stepCount() const { return step_; }
+    void setClock(double t, std::int64_t step) { time_ = t; step_ = step; }
+
+    //- Diagnostics of the last force evaluation
+    std::size_t contacts() const;   //!< touching pairs (particles and walls)
+    std::size_t bridges() const;    //!< pairs with an active liquid bridge
+    double kineticEnergy() const { return p_.kineticEnergy(); }
+    double gravitationalEnergy() const; //!< - sum m g.x of the free particles
+    double elasticEnergy() const;       //!< sum k delta^2/2 of touching pairs
+
+    //- Position of j's image as seen from i in pair p
+    Vec3 imagePosition(const NeighbourList::Pair& q) const
+    {
+        return domain_->images()[q.image].apply(p_.x[q.j]);
+    }
+
+private:
+    void computeForces();
+    void rebuild();
+
+    ParticleSet p_;
+    std::shared_ptr<const Domain> domain_;
+    ContactLaw law_, wallLaw_;
+    Settings s_;
+    NeighbourList list_;
+    std::vector<PairForce> pf_, wf_;
+    double time_ = 0.0;
+    std::int64_t step_ = 0;
+    bool forceRebuild_ = true;
+};
+
+} // namespace demcore

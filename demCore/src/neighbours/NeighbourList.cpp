@@ -1,0 +1,205 @@
+#include "demcore/neighbours/NeighbourList.hpp"
+#include <algorithm>
+#include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace demcore
+{
+
+namespace
+{
+// A position in the search: a real particle (image 0) or a ghost
+struct Point
+{
+    Vec3 x;
+    std::int32_t owner, image;
+};
+} // namespace
+
+void NeighbourList::index(std::size_t n)
+{
+    iStart_.assign(n + 1, 0);
+    for (const auto& q : pairs_) ++iStart_[q.i + 1];
+    for (std::size_t i = 0; i < n; ++i) iStart_[i + 1] += iStart_[i];
+
+    jStart_.assign(n + 1, 0);
+    for (const auto& q : pairs_) ++jStart_[q.j + 1];
+    for (std::size_t i = 0; i < n; ++i) jStart_[i + 1] += jStart_[i];
+    jList_.resize(pairs_.size());
+    std::vector<std::size_t> fill(jStart_.begin(), jStart_.end() - 1);
+    for (std::size_t p = 0; p < pairs_.size(); ++p) jList_[fill[pairs_[p].j]++] = std::int32_t(p);
+
+    wStart_.assign(n + 1, 0);
+    for (const auto& q : walls_) ++wStart_[q.i + 1];
+    for (std::size_t i = 0; i < n; ++i) wStart_[i + 1] += wStart_[i];
+}
+
+void NeighbourList::restore(std::vector<Pair> pairs, std::vector<WallPair> wallPairs, std::size_t n)
+{
+    pairs_ = std::move(pairs);
+    walls_ = std::move(wallPairs);
+    index(n);
+}
+
+double NeighbourList::maxDisplacement2(const ParticleSet& p, int threads) const
+{
+    if (xRef_.size() != p.size()) return 1e300;
+    double m = 0.0;
+    const long n = long(p.size());
+    #pragma omp parallel for num_threads(threads) reduction(max:m) schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        if (p.kind[i] == FixedAtRest) continue;
+        m = std::max(m, norm2(p.x[i] - xRef_[i]));
+    }
+    return m;
+}
+
+void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRange, int threads)
+{
+    const std::size_t n = p.size();
+    if (iStart_.size() != n + 1) { pairs_.clear(); walls_.clear(); index(n); }
+    double rmax = 0.0;
+    for (double r : p.radius) rmax = std::max(rmax, r);
+    const double cut = 2.0*rmax + extraRange;
+
+    // 1. real particles and their ghosts
+    std::vector<Point> pts;
+    pts.reserve(n + n/4);
+    for (std::size_t i = 0; i < n; ++i) pts.push_back({p.x[i], std::int32_t(i), 0});
+    std::vector<int> imgs;
+    const auto& images = d.images();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        imgs.clear();
+        d.ghostImages(p.x[i], cut, imgs);
+        for (int m : imgs) pts.push_back({images[m].apply(p.x[i]), std::int32_t(i), m});
+    }
+
+    // 2. cell grid over the bounding box of all points
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const auto& q : pts)
+        for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], q.x[a]); hi[a] = std::max(hi[a], q.x[a]); }
+    double h = cut;
+    long nc[3];
+    for (;;)
+    {
+        long total = 1;
+        for (int a = 0; a < 3; ++a) { nc[a] = std::max(1L, long((hi[a] - lo[a])/h)); total *= nc[a]; }
+        if (total <= long(8*pts.size() + 64)) break;
+        h *= 1.26; // too many empty cells (a particle far off): coarser grid
+    }
+    double inv[3];
+    for (int a = 0; a < 3; ++a) inv[a] = nc[a]/std::max(hi[a] - lo[a], 1e-300);
+    auto cellOf = [&](const Vec3& x, long c[3])
+    {
+        for (int a = 0; a < 3; ++a) c[a] = std::min(nc[a] - 1, std::max(0L, long((x[a] - lo[a])*inv[a])));
+    };
+    const long ncell = nc[0]*nc[1]*nc[2];
+    std::vector<std::int32_t> cellStart(ncell + 1, 0), cellOfPt(pts.size()), order(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k)
+    {
+        long c[3];
+        cellOf(pts[k].x, c);
+        cellOfPt[k] = std::int32_t((c[2]*nc[1] + c[1])*nc[0] + c[0]);
+        ++cellStart[cellOfPt[k] + 1];
+    }
+    for (long c = 0; c < ncell; ++c) cellStart[c + 1] += cellStart[c];
+    {
+        std::vector<std::int32_t> fill(cellStart.begin(), cellStart.end() - 1);
+        for (std::size_t k = 0; k < pts.size(); ++k) order[fill[cellOfPt[k]]++] = std::int32_t(k);
+    }
+
+    // 3. pair search over contiguous ranges of i, joined in thread order
+    int nt = 1;
+#ifdef _OPENMP
+    nt = std::max(1, threads);
+#endif
+    std::vector<std::vector<Pair>> part(nt);
+    std::vector<std::vector<WallPair>> wallPart(nt);
+    const auto& walls = d.walls();
+    const std::vector<Pair>& old = pairs_;
+    const std::vector<WallPair>& oldW = walls_;
+    #pragma omp parallel num_threads(nt)
+    {
+        int t = 0;
+#ifdef _OPENMP
+        t = omp_get_thread_num();
+#endif
+        const std::size_t b = n*std::size_t(t)/std::size_t(nt), e = n*std::size_t(t + 1)/std::size_t(nt);
+        auto& out = part[t];
+        auto& wout = wallPart[t];
+        for (std::size_t i = b; i < e; ++i)
+        {
+            const Vec3 xi = p.x[i];
+            const double ri = p.radius[i];
+            const bool fixedI = p.kind[i] != Free;
+            long c[3];
+            cellOf(xi, c);
+            const std::size_t first = out.size();
+            for (long dz = -1; dz <= 1; ++dz)
+            {
+                const long cz = c[2] + dz;
+                if (cz < 0 || cz >= nc[2]) continue;
+                for (long dy = -1; dy <= 1; ++dy)
+                {
+                    const long cy = c[1] + dy;
+                    if (cy < 0 || cy >= nc[1]) continue;
+                    for (long dx = -1; dx <= 1; ++dx)
+                    {
+                        const long cx = c[0] + dx;
+                        if (cx < 0 || cx >= nc[0]) continue;
+                        const long cell = (cz*nc[1] + cy)*nc[0] + cx;
+                        for (std::int32_t s = cellStart[cell]; s < cellStart[cell + 1]; ++s)
+                        {
+                            const Point& q = pts[order[s]];
+                            if (std::size_t(q.owner) <= i) continue;
+                            if (fixedI && p.kind[q.owner] != Free) continue;
+                            const double rc = ri + p.radius[q.owner] + extraRange;
+                            if (norm2(xi - q.x) >= rc*rc) continue;
+                            out.push_back({std::int32_t(i), q.owner, q.image, ContactHistory{}});
+                        }
+                    }
+                }
+            }
+            // keep a deterministic order independent of the cell walk: by j
+            std::sort(out.begin() + long(first), out.end(),
+                      [](const Pair& a, const Pair& b) { return a.j < b.j || (a.j == b.j && a.image < b.image); });
+            // carry histories over from the previous list
+            if (i + 1 < iStart_.size())
+                for (std::size_t k = first; k < out.size(); ++k)
+                    for (std::size_t o = iStart_[i]; o < iStart_[i + 1]; ++o)
+                        if (old[o].j == out[k].j) { out[k].h = old[o].h; break; }
+            if (fixedI) continue;
+            for (std::size_t w = 0; w < walls.size(); ++w)
+            {
+                Vec3 nw;
+                if (walls[w].distance(xi, nw) - ri >= extraRange) continue;
+                WallPair wp{std::int32_t(i), std::int32_t(w), ContactHistory{}};
+                for (std::size_t o = wStart_[i]; o < wStart_[i + 1]; ++o)
+                    if (oldW[o].wall == wp.wall) { wp.h = oldW[o].h; break; }
+                wout.push_back(wp);
+            }
+        }
+    }
+    std::vector<Pair> pairs;
+    std::vector<WallPair> wallPairs;
+    std::size_t np = 0, nw = 0;
+    for (int t = 0; t < nt; ++t) { np += part[t].size(); nw += wallPart[t].size(); }
+    pairs.reserve(np);
+    wallPairs.reserve(nw);
+    for (int t = 0; t < nt; ++t)
+    {
+        pairs.insert(pairs.end(), part[t].begin(), part[t].end());
+        wallPairs.insert(wallPairs.end(), wallPart[t].begin(), wallPart[t].end());
+    }
+    pairs_.swap(pairs);
+    walls_.swap(wallPairs);
+    index(n);
+    xRef_ = p.x;
+    ++builds_;
+}
+
+} // namespace demcore

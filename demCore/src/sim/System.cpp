@@ -1,0 +1,282 @@
+#include "demcore/sim/System.hpp"
+#include "rheologyCore.H"
+#include <cmath>
+
+namespace demcore
+{
+
+System::System(ParticleSet particles, std::shared_ptr<const Domain> domain,
+               ContactLaw law, ContactLaw wallLaw, Settings settings)
+    : p_(std::move(particles)), domain_(std::move(domain)), law_(std::move(law)),
+      wallLaw_(std::move(wallLaw)), s_(settings)
+{
+    double rmax = 0.0;
+    for (double r : p_.radius) rmax = std::max(rmax, r);
+    domain_->checkRange(2.0*rmax + std::max(law_.interactionRange(), wallLaw_.interactionRange()) + s_.skin);
+}
+
+void System::initialise()
+{
+    rebuild();
+    computeForces();
+}
+
+void System::rebuild()
+{
+    const long n = long(p_.size());
+    auto& pairs = list_.pairs();
+    auto& walls = list_.wallPairs();
+    const bool listed = list_.covers(p_.size());
+    #pragma omp parallel for num_threads(s_.threads) schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        const Image m = domain_->wrap(p_.x[i]);
+        if (m.pureTranslation()) continue;
+        // a rotation through a periodic face: turn velocities, forces and
+        // the histories kept in i's frame with it
+        p_.v[i] = m.rotate(p_.v[i]);
+        p_.w[i] = m.rotate(p_.w[i]);
+        p_.f[i] = m.rotate(p_.f[i]);
+        p_.t[i] = m.rotate(p_.t[i]);
+        if (listed)
+        {
+            for (std::size_t o = list_.firstBegin(i); o < list_.firstBegin(i + 1); ++o)
+            {
+                pairs[o].h.slide = m.rotate(pairs[o].h.slide);
+                pairs[o].h.roll = m.rotate(pairs[o].h.roll);
+            }
+            for (std::size_t o = list_.wallBegin(i); o < list_.wallBegin(i + 1); ++o)
+            {
+                walls[o].h.slide = m.rotate(walls[o].h.slide);
+                walls[o].h.roll = m.rotate(walls[o].h.roll);
+            }
+        }
+    }
+    const double range = std::max(law_.interactionRange(), wallLaw_.interactionRange()) + s_.skin;
+    list_.build(p_, *domain_, range, s_.threads);
+    forceRebuild_ = false;
+}
+
+void System::computeForces()
+{
+    const auto& images = domain_->images();
+    auto& pairs = list_.pairs();
+    auto& wallPairs = list_.wallPairs();
+    const auto& walls = domain_->walls();
+    pf_.resize(pairs.size());
+    wf_.resize(wallPairs.size());
+    const double dt = s_.dt;
+    const double rangeP = law_.interactionRange();
+    const double rangeW = wallLaw_.interactionRange();
+    const long np = long(pairs.size()), nw = long(wallPairs.size()), n = long(p_.size());
+    const Vec3* x = p_.x.data();
+    const Vec3* v = p_.v.data();
+    const Vec3* w = p_.w.data();
+    const double* R = p_.radius.data();
+
+    #pragma omp parallel num_threads(s_.threads)
+    {
+        #pragma omp for schedule(static)
+        for (long k = 0; k < np; ++k)
+        {
+            NeighbourList::Pair& q = pairs[k];
+            const int i = q.i, j = q.j;
+            Vec3 xj = x[j], vj = v[j], wj = w[j];
+            if (q.image != 0)
+            {
+                const Image& m = images[q.image];
+                xj = m.apply(xj);
+                vj = m.rotate(vj);
+                wj = m.rotate(wj);
+            }
+            const Vec3 d = x[i] - xj;
+            const double sumR = R[i] + R[j];
+            const double reach = sumR + rangeP;
+            const double dist2 = norm2(d);
+            PairForce& out = pf_[k];
+            if (dist2 >= reach*reach)
+            {
+                q.h = ContactHistory{};
+                out = PairForce{};
+                continue;
+            }
+            ContactKinematics c;
+            const double dist = std::sqrt(dist2);
+            c.n = (1.0/dist)*d;
+            c.overlap = sumR - dist;
+            c.leverI = R[i] - 0.5*c.overlap;
+            c.leverJ = R[j] - 0.5*c.overlap;
+            c.vRel = v[i] - vj - cross(c.leverI*w[i] + c.leverJ*wj, c.n);
+            c.vn = dot(c.vRel, c.n);
+            c.vt = c.vRel - c.vn*c.n;
+            c.omegaRel = w[i] - wj;
+            c.rBridge = granular::rheology::effectiveRadius(R[i], R[j]);
+            c.rRoll = 0.5*c.rBridge;
+            c.dt = dt;
+            const ContactForce cf = law_.evaluate(c, q.h);
+            out.f = cf.force;
+            out.ti = cf.torqueI;
+            out.tj = cf.torqueJ;
+            out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
+        }
+
+        #pragma omp for schedule(static)
+        for (long k = 0; k < nw; ++k)
+        {
+            NeighbourList::WallPair& q = wallPairs[k];
+            const int i = q.i;
+            const Wall& wall = walls[q.wall];
+            ContactKinematics c;
+            const double dist = wall.distance(x[i], c.n);
+            PairForce& out = wf_[k];
+            if (dist - R[i] >= rangeW)
+            {
+                q.h = ContactHistory{};
+                out = PairForce{};
+                continue;
+            }
+            c.overlap = R[i] - dist;
+            c.leverI = R[i] - 0.5*c.overlap;
+            const Vec3 point = x[i] - c.leverI*c.n;
+            c.vRel = v[i] - c.leverI*cross(w[i], c.n) - wall.velocity(point);
+            c.vn = dot(c.vRel, c.n);
+            c.vt = c.vRel - c.vn*c.n;
+            c.omegaRel = w[i] - wall.angularVelocity(point);
+            c.rBridge = R[i];
+            c.rRoll = R[i];
+            c.dt = dt;
+            const ContactForce cf = wallLaw_.evaluate(c, q.h);
+            out.f = cf.force;
+            out.ti = cf.torqueI;
+            out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
+        }
+
+        const auto& jl = list_.secondPairs();
+        #pragma omp for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            if (p_.kind[i] != Free) { p_.f[i] = Vec3{}; p_.t[i] = Vec3{}; continue; }
+            Vec3 F = p_.mass[i]*s_.gravity, T;
+            for (std::size_t k = list_.firstBegin(i); k < list_.firstBegin(i + 1); ++k)
+            {
+                F += pf_[k].f;
+                T += pf_[k].ti;
+            }
+            for (std::size_t s = list_.secondBegin(i); s < list_.secondBegin(i + 1); ++s)
+            {
+                const std::size_t k = std::size_t(jl[s]);
+                const PairForce& r = pf_[k];
+                if (pairs[k].image != 0)
+                {
+                    const Image& m = images[pairs[k].image];
+                    F -= m.rotateBack(r.f);
+                    T += m.rotateBack(r.tj);
+                }
+                else
+                {
+                    F -= r.f;
+                    T += r.tj;
+                }
+            }
+            for (std::size_t k = list_.wallBegin(i); k < list_.wallBegin(i + 1); ++k)
+            {
+                F += wf_[k].f;
+                T += wf_[k].ti;
+            }
+            p_.f[i] = F;
+            p_.t[i] = T;
+        }
+    }
+}
+
+void System::step()
+{
+    const double dt = s_.dt, h = 0.5*dt;
+    const long n = long(p_.size());
+    const double Om = s_.rotationRate;
+    const double c = std::cos(Om*dt), s = std::sin(Om*dt);
+    #pragma omp parallel for num_threads(s_.threads) schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        if (p_.kind[i] == Free)
+        {
+            p_.v[i] += (h*p_.invMass[i])*p_.f[i];
+            p_.w[i] += (h*p_.invInertia[i])*p_.t[i];
+            p_.x[i] += dt*p_.v[i];
+        }
+        else if (p_.kind[i] == FixedMoving)
+        {
+            const Vec3 xo = p_.x[i];
+            p_.x[i] = {c*xo.x - s*xo.y, s*xo.x + c*xo.y, xo.z};
+            p_.v[i] = {-Om*p_.x[i].y, Om*p_.x[i].x, 0.0};
+            p_.w[i] = {0.0, 0.0, Om};
+        }
+    }
+    const double half = 0.5*s_.skin;
+    if (forceRebuild_ || list_.maxDisplacement2(p_, s_.threads) > half*half) rebuild();
+    computeForces();
+    #pragma omp parallel for num_threads(s_.threads) schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        if (p_.kind[i] != Free) continue;
+        p_.v[i] += (h*p_.invMass[i])*p_.f[i];
+        p_.w[i] += (h*p_.invInertia[i])*p_.t[i];
+    }
+    time_ += dt;
+    ++step_;
+}
+
+std::size_t System::contacts() const
+{
+    std::size_t c = 0;
+    const auto& pairs = list_.pairs();
+    for (std::size_t k = 0; k < pf_.size(); ++k)
+    {
+        if (!(pf_[k].flags & 1)) continue;
+        const Vec3 d = p_.x[pairs[k].i] - imagePosition(pairs[k]);
+        const double r = p_.radius[pairs[k].i] + p_.radius[pairs[k].j];
+        c += norm2(d) < r*r;
+    }
+    Vec3 n;
+    for (std::size_t k = 0; k < wf_.size(); ++k)
+    {
+        const auto& q = list_.wallPairs()[k];
+        c += domain_->walls()[q.wall].distance(p_.x[q.i], n) < p_.radius[q.i];
+    }
+    return c;
+}
+
+std::size_t System::bridges() const
+{
+    std::size_t c = 0;
+    for (const auto& r : pf_) c += (r.flags & 2) != 0;
+    for (const auto& r : wf_) c += (r.flags & 2) != 0;
+    return c;
+}
+
+double System::gravitationalEnergy() const
+{
+    double e = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+        if (p_.kind[i] == Free) e -= p_.mass[i]*dot(s_.gravity, p_.x[i]);
+    return e;
+}
+
+double System::elasticEnergy() const
+{
+    double e = 0.0;
+    for (const auto& q : list_.pairs())
+    {
+        const double delta = p_.radius[q.i] + p_.radius[q.j] - norm(p_.x[q.i] - imagePosition(q));
+        if (delta > 0.0) e += law_.parts().normal.energy(delta);
+    }
+    Vec3 n;
+    for (const auto& q : list_.wallPairs())
+    {
+        const double delta = p_.radius[q.i] - domain_->walls()[q.wall].distance(p_.x[q.i], n);
+        if (delta > 0.0) e += wallLaw_.parts().normal.energy(delta);
+    }
+    return e;
+}
+
+} // namespace demcore

@@ -1,0 +1,31 @@
+#pragma once
+// Helpers shared by the demCore suites: small systems built in code.
+#include "demcore/geometry/PeriodicBox.hpp"
+#include "demcore/sim/System.hpp"
+#include <memory>
+
+namespace demcore::test
+{
+
+//- Law with the given normal part, optional friction (mu > 0) and bridge
+inline ContactLaw makeLaw(double k, double gamma, double mu = 0.0, double kt = 0.0,
+                          double gammat = 0.0)
+{
+    ContactLaw::Parts parts;
+    parts.normal = NormalSpringDashpot(k, gamma);
+    if (mu > 0.0) parts.tangential = TangentialCundallStrack(kt, gammat, mu);
+    return ContactLaw(parts);
+}
+
+inline System makeBoxSystem(ParticleSet p, const Vec3& L, bool bottomWall, const ContactLaw& law,
+                            double dt, const Vec3& g, int threads = 1, double skin = 1e-4)
+{
+    System::Settings s;
+    s.gravity = g;
+    s.dt = dt;
+    s.skin = skin;
+    s.threads = threads;
+    return System(std::move(p), std::make_shared<PeriodicBox>(L, bottomWall), law, law, s);
+}
+
+} // namespace demcore::test
