@@ -1,0 +1,1 @@
+demcore_add_test(testDemCoreGeometry SOURCES testWedge.cpp testThreads.cpp)

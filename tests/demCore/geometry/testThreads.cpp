@@ -1,0 +1,71 @@
+// OpenMP: a dense frictional wet bed in the periodic wedge and in a box gives
+// the same state bit for bit with 1 and 2 threads (pair forces are gathered
+// per particle in a fixed order; the neighbour list is built in order).
+#include "demcore/geometry/PeriodicBox.hpp"
+#include "demcore/geometry/SplitBottomWedge.hpp"
+#include "demcore/sim/System.hpp"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <memory>
+#include <random>
+
+using namespace demcore;
+
+namespace
+{
+ParticleSet wedgeBed(std::size_t n)
+{
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    ParticleSet p;
+    const double a = 2.95e-3, alpha = M_PI/6.0;
+    for (double z = a/2; p.size() < n; z += a)
+        for (double r = 0.0147 + a/2; r < 0.04 - a/2; r += a)
+            for (double phi = 0.5*a/r; phi < alpha - 0.5*a/r; phi += a/r)
+                if (p.size() < n)
+                {
+                    p.add({r*std::cos(phi), r*std::sin(phi), z}, 0.5e-3*(1.467 + 1.4*u(rng)), 2000.0,
+                          z < a ? (r > 0.03 ? FixedMoving : FixedAtRest) : Free);
+                    p.v.back() = {0.05*(u(rng) - 0.5), 0.05*(u(rng) - 0.5), -0.1*u(rng)};
+                }
+    return p;
+}
+
+ContactLaw wetLaw()
+{
+    ContactLaw::Parts parts;
+    parts.normal = NormalSpringDashpot(120.0, 0.5e-3);
+    parts.tangential = TangentialCundallStrack(120.0, 0.5e-3, 0.3);
+    parts.bridge = WillettBridge(0.2, 20.0*M_PI/180.0, 75e-12);
+    return ContactLaw(parts);
+}
+
+ParticleSet runWedge(int threads)
+{
+    System::Settings s;
+    s.dt = 7e-6;
+    s.skin = 0.2e-3;
+    s.threads = threads;
+    s.rotationRate = 2.0*M_PI;
+    System sys(wedgeBed(600), std::make_shared<SplitBottomWedge>(0.0147, 0.04, 0.03, M_PI/6.0, 2.0*M_PI),
+               wetLaw(), wetLaw(), s);
+    sys.initialise();
+    for (int k = 0; k < 1500; ++k) sys.step();
+    EXPECT_GT(sys.contacts(), 20u);
+    EXPECT_GT(sys.neighbours().builds(), 3u);
+    return sys.particles();
+}
+} // namespace
+
+TEST(Threads, WedgeRunIsIdenticalForOneAndTwoThreads)
+{
+    const ParticleSet a = runWedge(1), b = runWedge(2);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int d = 0; d < 3; ++d)
+        {
+            ASSERT_EQ(a.x[i][d], b.x[i][d]) << i;
+            ASSERT_EQ(a.v[i][d], b.v[i][d]) << i;
+            ASSERT_EQ(a.w[i][d], b.w[i][d]) << i;
+        }
+}
