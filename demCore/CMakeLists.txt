@@ -63,6 +63,7 @@ if(TARGET demCoreCalibration)
     target_link_libraries(demCore PRIVATE demCoreCalibration)
 endif()
 target_compile_options(demCore PRIVATE -Wall -Wextra)
+target_include_directories(demCore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # ---- tests -----------------------------------------------------------------
 if(DEMCORE_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../tests/demCore/CMakeLists.txt)

@@ -12,6 +12,7 @@ function(demcore_add_test name)
     target_link_libraries(${name} PRIVATE demcore::engine GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${DEMCORE_TEST_ROOT})
     target_compile_options(${name} PRIVATE -Wall -Wextra)
+    add_dependencies(${name} demCore)
     target_compile_definitions(${name} PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>"
         DEMCORE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -1,1 +1,94 @@
-int main() { return 0; }
+// demCore: the command-line program of the DEM engine.
+//   demCore run CONFIG [--dir DIR] [--fresh] [--threads N] [--progress|--log]
+//   demCore prepare CONFIG --output PACKING.h5
+//   demCore config [CONFIG] [--reference]
+//   demCore bench [...]            (see bench.cpp)
+// and, when the calibration half is built, its commands (cg, fit, calibrate).
+#include "commands.hpp"
+#include "demcore/Run.hpp"
+#include "demcore/core/Error.hpp"
+#include "demcore/sim/Preparation.hpp"
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#ifdef DEMCORE_WITH_CALIBRATION
+#include "calibration/calibrationCommands.hpp"
+#endif
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"demCore: DEM of the split-bottom ring shear cell with capillary liquid bridges"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string(DEMCORE_VERSION));
+
+    // ---- run -----------------------------------------------------------
+    auto* run = app.add_subcommand("run", "run a configuration into a run folder (resumes from its checkpoint)");
+    std::string config, dir;
+    bool fresh = false, progressLine = false, logLines = false;
+    int threads = 0;
+    run->add_option("CONFIG", config, "TOML configuration (keys: demCore config --reference)")->required()->check(CLI::ExistingFile);
+    run->add_option("-d,--dir", dir, "run folder (default: the config's name without .toml, in the current folder)");
+    run->add_flag("--fresh", fresh, "start over even if the run folder holds a checkpoint");
+    run->add_option("-t,--threads", threads, "OpenMP threads (overrides run.threads)")->check(CLI::PositiveNumber);
+    run->add_flag("--progress", progressLine, "progress line even when not on a terminal");
+    run->add_flag("--log", logLines, "periodic log lines even on a terminal");
+    run->callback([&]() {
+        demcore::RunOptions o;
+        o.fresh = fresh;
+        o.threads = threads;
+        o.progress = progressLine ? 1 : (logLines ? 0 : -1);
+        const std::string d = dir.empty() ? std::filesystem::path(config).stem().string() : dir;
+        const auto s = demcore::runConfigFile(config, d, o);
+        if (!s.completed) throw CLI::RuntimeError(3);
+    });
+
+    // ---- prepare ---------------------------------------------------------
+    auto* prep = app.add_subcommand("prepare", "fill and settle a packing and save it (reuse with preparation.packing)");
+    std::string packingOut;
+    prep->add_option("CONFIG", config, "TOML configuration")->required()->check(CLI::ExistingFile);
+    prep->add_option("-o,--output", packingOut, "packing file to write (HDF5)")->required();
+    prep->add_option("-t,--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
+    prep->callback([&]() {
+        demcore::Parameters p = demcore::resolvedParameters(config);
+        if (threads > 0) p.threads = threads;
+        demcore::PreparationReport r;
+        const auto s = demcore::preparePacking(p, r, [](const std::string& m) { std::cout << "demCore: " << m << std::endl; });
+        demcore::savePacking(packingOut, s, p);
+        std::cout << "demCore: packing written to " << packingOut << std::endl;
+    });
+
+    // ---- config ----------------------------------------------------------
+    auto* cfg = app.add_subcommand("config", "print the resolved configuration (or the key reference)");
+    bool reference = false;
+    cfg->add_option("CONFIG", config, "TOML configuration (default: all defaults)")->check(CLI::ExistingFile);
+    cfg->add_flag("--reference", reference, "print the table of keys (Markdown)");
+    cfg->callback([&]() {
+        if (reference) std::cout << demcore::configReference();
+        else std::cout << demcore::toToml(demcore::resolvedParameters(config));
+    });
+
+    demcore::cli::addBenchCommand(app);
+#ifdef DEMCORE_WITH_CALIBRATION
+    demcore::addCalibrationCommands(app);
+#endif
+
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError& e)
+    {
+        return app.exit(e);
+    }
+    catch (const demcore::ConfigError& e)
+    {
+        std::cerr << "demCore: configuration error: " << e.what() << std::endl;
+        return 2;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "demCore: error: " << e.what() << std::endl;
+        return 1;
+    }
+    return 0;
+}

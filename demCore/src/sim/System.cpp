@@ -230,7 +230,7 @@ std::size_t System::contacts() const
 {
     std::size_t c = 0;
     const auto& pairs = list_.pairs();
-    for (std::size_t k = 0; k < pf_.size(); ++k)
+    for (std::size_t k = 0; k < pf_.size() && k < pairs.size(); ++k)
     {
         if (!(pf_[k].flags & 1)) continue;
         const Vec3 d = p_.x[pairs[k].i] - imagePosition(pairs[k]);
@@ -238,8 +238,9 @@ std::size_t System::contacts() const
         c += norm2(d) < r*r;
     }
     Vec3 n;
-    for (std::size_t k = 0; k < wf_.size(); ++k)
+    for (std::size_t k = 0; k < wf_.size() && k < list_.wallPairs().size(); ++k)
     {
+        if (!(wf_[k].flags & 1)) continue;
         const auto& q = list_.wallPairs()[k];
         c += domain_->walls()[q.wall].distance(p_.x[q.i], n) < p_.radius[q.i];
     }

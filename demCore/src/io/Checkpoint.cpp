@@ -1,0 +1,161 @@
+#include "demcore/io/Checkpoint.hpp"
+#include "demcore/core/Error.hpp"
+#include "demcore/io/Hdf5.hpp"
+#include <cstdio>
+
+namespace demcore
+{
+
+namespace
+{
+template<class P>
+void writeHistories(hid_t g, const std::vector<P>& v)
+{
+    std::vector<Vec3> slide, roll;
+    std::vector<double> twist;
+    std::vector<std::int8_t> bridge;
+    for (const auto& q : v)
+    {
+        slide.push_back(q.h.slide);
+        roll.push_back(q.h.roll);
+        twist.push_back(q.h.twist);
+        bridge.push_back(q.h.bridge);
+    }
+    h5::write(g, "slide", slide);
+    h5::write(g, "roll", roll);
+    h5::write(g, "twist", twist);
+    h5::write(g, "bridge", bridge);
+}
+
+template<class P>
+void readHistories(hid_t g, std::vector<P>& v)
+{
+    std::vector<Vec3> slide, roll;
+    std::vector<double> twist;
+    std::vector<std::int8_t> bridge;
+    h5::read(g, "slide", slide);
+    h5::read(g, "roll", roll);
+    h5::read(g, "twist", twist);
+    h5::read(g, "bridge", bridge);
+    if (slide.size() != v.size() || roll.size() != v.size() || twist.size() != v.size() || bridge.size() != v.size())
+        throw IoError("checkpoint: inconsistent history arrays");
+    for (std::size_t k = 0; k < v.size(); ++k)
+        v[k].h = ContactHistory{slide[k], roll[k], twist[k], bridge[k]};
+}
+} // namespace
+
+void writeCheckpoint(const std::string& path, const System& sys, const RunClock& c, const std::string& config)
+{
+    const std::string tmp = path + ".tmp";
+    {
+        h5::Handle f = h5::createFile(tmp);
+        h5::attribute(f, "layout", std::string("demCore-checkpoint"));
+        h5::attribute(f, "layoutVersion", std::int64_t(1));
+        h5::attribute(f, "time", sys.time());
+        h5::attribute(f, "step", sys.stepCount());
+        h5::attribute(f, "nextSnapshotIndex", c.nextSnapshotIndex);
+        h5::attribute(f, "nextSnapshotTime", c.nextSnapshotTime);
+        h5::attribute(f, "nextCheckpointTime", c.nextCheckpointTime);
+        h5::attribute(f, "nextVtkTime", c.nextVtkTime);
+        h5::attribute(f, "nextVtkIndex", c.nextVtkIndex);
+        h5::attribute(f, "config", config);
+        const ParticleSet& s = sys.particles();
+        h5::Handle g = h5::createGroup(f, "particles");
+        h5::write(g, "position", s.x);
+        h5::write(g, "velocity", s.v);
+        h5::write(g, "angularVelocity", s.w);
+        h5::write(g, "force", s.f);
+        h5::write(g, "torque", s.t);
+        h5::write(g, "radius", s.radius);
+        h5::write(g, "kind", s.kind);
+        const auto& pairs = sys.neighbours().pairs();
+        h5::Handle pg = h5::createGroup(f, "pairs");
+        std::vector<std::int32_t> i, j, img;
+        for (const auto& q : pairs) { i.push_back(q.i); j.push_back(q.j); img.push_back(q.image); }
+        h5::write(pg, "i", i);
+        h5::write(pg, "j", j);
+        h5::write(pg, "image", img);
+        writeHistories(pg, pairs);
+        const auto& walls = sys.neighbours().wallPairs();
+        h5::Handle wg = h5::createGroup(f, "wallPairs");
+        i.clear(); j.clear();
+        for (const auto& q : walls) { i.push_back(q.i); j.push_back(q.wall); }
+        h5::write(wg, "i", i);
+        h5::write(wg, "wall", j);
+        writeHistories(wg, walls);
+        if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw IoError("cannot flush " + tmp);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+        throw IoError("cannot rename " + tmp + " to " + path);
+}
+
+std::size_t checkpointParticles(const std::string& path)
+{
+    h5::Handle f = h5::openFile(path, false);
+    h5::Handle g = h5::openGroup(f, "particles");
+    std::vector<double> r;
+    h5::read(g, "radius", r);
+    return r.size();
+}
+
+RunClock readCheckpoint(const std::string& path, System& sys, std::string& config)
+{
+    h5::Handle f = h5::openFile(path, false);
+    if (h5::readString(f, "layout") != "demCore-checkpoint")
+        throw IoError(path + " is not a demCore checkpoint");
+    RunClock c;
+    c.nextSnapshotIndex = h5::readInt(f, "nextSnapshotIndex");
+    c.nextSnapshotTime = h5::readDouble(f, "nextSnapshotTime");
+    c.nextCheckpointTime = h5::readDouble(f, "nextCheckpointTime");
+    c.nextVtkTime = h5::readDouble(f, "nextVtkTime");
+    c.nextVtkIndex = h5::readInt(f, "nextVtkIndex");
+    config = h5::readString(f, "config");
+    ParticleSet& s = sys.particles();
+    h5::Handle g = h5::openGroup(f, "particles");
+    std::vector<double> radius;
+    std::vector<std::int8_t> kind;
+    h5::read(g, "radius", radius);
+    h5::read(g, "kind", kind);
+    if (radius.size() != s.size()) throw IoError(path + ": particle count differs from the packing");
+    h5::read(g, "position", s.x);
+    h5::read(g, "velocity", s.v);
+    h5::read(g, "angularVelocity", s.w);
+    h5::read(g, "force", s.f);
+    h5::read(g, "torque", s.t);
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+        if (radius[i] != s.radius[i]) throw IoError(path + ": radii differ from the packing");
+        if (kind[i] != s.kind[i]) s.setKind(i, ParticleKind(kind[i]));
+    }
+    // setKind clears fixed velocities: read them again
+    h5::read(g, "velocity", s.v);
+    h5::read(g, "angularVelocity", s.w);
+
+    std::vector<NeighbourList::Pair> pairs;
+    std::vector<NeighbourList::WallPair> walls;
+    {
+        h5::Handle pg = h5::openGroup(f, "pairs");
+        std::vector<std::int32_t> i, j, img;
+        h5::read(pg, "i", i);
+        h5::read(pg, "j", j);
+        h5::read(pg, "image", img);
+        pairs.resize(i.size());
+        for (std::size_t k = 0; k < i.size(); ++k) pairs[k] = {i[k], j[k], img[k], ContactHistory{}};
+        readHistories(pg, pairs);
+    }
+    {
+        h5::Handle wg = h5::openGroup(f, "wallPairs");
+        std::vector<std::int32_t> i, w;
+        h5::read(wg, "i", i);
+        h5::read(wg, "wall", w);
+        walls.resize(i.size());
+        for (std::size_t k = 0; k < i.size(); ++k) walls[k] = {i[k], w[k], ContactHistory{}};
+        readHistories(wg, walls);
+    }
+    sys.neighbours().restore(std::move(pairs), std::move(walls), s.size());
+    sys.setClock(h5::readDouble(f, "time"), h5::readInt(f, "step"));
+    sys.requestRebuild();
+    return c;
+}
+
+} // namespace demcore

@@ -1,0 +1,197 @@
+#include "demcore/io/Hdf5.hpp"
+#include "demcore/core/Error.hpp"
+
+namespace demcore::h5
+{
+
+namespace
+{
+std::string nameOf(hid_t loc)
+{
+    char buf[512];
+    const ssize_t n = H5Iget_name(loc, buf, sizeof(buf));
+    return n > 0 ? std::string(buf) : std::string("?");
+}
+
+[[noreturn]] void fail(const std::string& what, hid_t loc, const std::string& name)
+{
+    char file[1024] = "?";
+    H5Fget_name(loc, file, sizeof(file));
+    throw IoError(std::string("HDF5: cannot ") + what + " '" + nameOf(loc) + "/" + name + "' in " + file);
+}
+
+struct Silence
+{
+    H5E_auto2_t f; void* d;
+    Silence() { H5Eget_auto2(H5E_DEFAULT, &f, &d); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+    ~Silence() { H5Eset_auto2(H5E_DEFAULT, f, d); }
+};
+
+template<class T>
+void writeRaw(hid_t loc, const std::string& name, hid_t type, const T* data, hsize_t n, hsize_t m)
+{
+    const hsize_t dims[2] = {n, m};
+    Handle space(H5Screate_simple(m == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+    Handle ds(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    if (ds.id() < 0) fail("create dataset", loc, name);
+    if (n > 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("write", loc, name);
+}
+
+template<class T>
+void readRaw(hid_t loc, const std::string& name, hid_t type, std::vector<T>& out, hsize_t m)
+{
+    Silence s;
+    Handle ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (ds.id() < 0) fail("open dataset", loc, name);
+    Handle space(H5Dget_space(ds), H5Sclose);
+    hsize_t dims[2] = {0, 1};
+    const int rank = H5Sget_simple_extent_ndims(space);
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    if ((m == 1 && rank != 1) || (m > 1 && (rank != 2 || dims[1] != m))) fail("read (wrong shape)", loc, name);
+    out.resize(dims[0]*m);
+    if (dims[0] > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) fail("read", loc, name);
+}
+} // namespace
+
+Handle createFile(const std::string& path)
+{
+    Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (f.id() < 0) throw IoError("HDF5: cannot create " + path);
+    return f;
+}
+
+Handle openFile(const std::string& path, bool write)
+{
+    Silence s;
+    Handle f(H5Fopen(path.c_str(), write ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (f.id() < 0) throw IoError("HDF5: cannot open " + path);
+    return f;
+}
+
+Handle createGroup(hid_t loc, const std::string& name)
+{
+    Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (g.id() < 0) fail("create group", loc, name);
+    return g;
+}
+
+Handle openGroup(hid_t loc, const std::string& name)
+{
+    Silence s;
+    Handle g(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose);
+    if (g.id() < 0) fail("open group", loc, name);
+    return g;
+}
+
+bool exists(hid_t loc, const std::string& name)
+{
+    Silence s;
+    return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0;
+}
+
+void remove(hid_t loc, const std::string& name)
+{
+    if (H5Ldelete(loc, name.c_str(), H5P_DEFAULT) < 0) fail("delete", loc, name);
+}
+
+std::vector<std::string> children(hid_t loc)
+{
+    std::vector<std::string> out;
+    H5Literate(loc, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+               [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+                   static_cast<std::vector<std::string>*>(data)->push_back(name);
+                   return 0;
+               }, &out);
+    return out;
+}
+
+void write(hid_t l, const std::string& n, const std::vector<double>& v) { writeRaw(l, n, H5T_NATIVE_DOUBLE, v.data(), v.size(), 1); }
+void write(hid_t l, const std::string& n, const std::vector<std::int64_t>& v) { writeRaw(l, n, H5T_NATIVE_INT64, v.data(), v.size(), 1); }
+void write(hid_t l, const std::string& n, const std::vector<std::int32_t>& v) { writeRaw(l, n, H5T_NATIVE_INT32, v.data(), v.size(), 1); }
+void write(hid_t l, const std::string& n, const std::vector<std::int8_t>& v) { writeRaw(l, n, H5T_NATIVE_INT8, v.data(), v.size(), 1); }
+void write(hid_t l, const std::string& n, const std::vector<Vec3>& v)
+{
+    static_assert(sizeof(Vec3) == 3*sizeof(double), "Vec3 must be three packed doubles");
+    writeRaw(l, n, H5T_NATIVE_DOUBLE, reinterpret_cast<const double*>(v.data()), v.size(), 3);
+}
+void write(hid_t l, const std::string& n, const std::vector<std::string>& v)
+{
+    std::vector<const char*> p;
+    for (const auto& s : v) p.push_back(s.c_str());
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    writeRaw(l, n, type.id(), p.data(), p.size(), 1);
+}
+
+void read(hid_t l, const std::string& n, std::vector<double>& v) { readRaw(l, n, H5T_NATIVE_DOUBLE, v, 1); }
+void read(hid_t l, const std::string& n, std::vector<std::int64_t>& v) { readRaw(l, n, H5T_NATIVE_INT64, v, 1); }
+void read(hid_t l, const std::string& n, std::vector<std::int32_t>& v) { readRaw(l, n, H5T_NATIVE_INT32, v, 1); }
+void read(hid_t l, const std::string& n, std::vector<std::int8_t>& v) { readRaw(l, n, H5T_NATIVE_INT8, v, 1); }
+void read(hid_t l, const std::string& n, std::vector<Vec3>& v)
+{
+    std::vector<double> raw;
+    readRaw(l, n, H5T_NATIVE_DOUBLE, raw, 3);
+    v.resize(raw.size()/3);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = {raw[3*i], raw[3*i + 1], raw[3*i + 2]};
+}
+
+void attribute(hid_t loc, const std::string& name, double v)
+{
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (a.id() < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &v) < 0) fail("write attribute", loc, name);
+}
+
+void attribute(hid_t loc, const std::string& name, std::int64_t v)
+{
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(loc, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (a.id() < 0 || H5Awrite(a, H5T_NATIVE_INT64, &v) < 0) fail("write attribute", loc, name);
+}
+
+void attribute(hid_t loc, const std::string& name, const std::string& v)
+{
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    const char* p = v.c_str();
+    if (a.id() < 0 || H5Awrite(a, type, &p) < 0) fail("write attribute", loc, name);
+}
+
+double readDouble(hid_t loc, const std::string& name)
+{
+    Silence s;
+    Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
+    double v = 0.0;
+    if (a.id() < 0 || H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail("read attribute", loc, name);
+    return v;
+}
+
+std::int64_t readInt(hid_t loc, const std::string& name)
+{
+    Silence s;
+    Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
+    std::int64_t v = 0;
+    if (a.id() < 0 || H5Aread(a, H5T_NATIVE_INT64, &v) < 0) fail("read attribute", loc, name);
+    return v;
+}
+
+std::string readString(hid_t loc, const std::string& name)
+{
+    Silence s;
+    Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
+    if (a.id() < 0) fail("read attribute", loc, name);
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    char* p = nullptr;
+    if (H5Aread(a, type, &p) < 0) fail("read attribute", loc, name);
+    std::string out = p ? p : "";
+    H5free_memory(p);
+    return out;
+}
+
+} // namespace demcore::h5

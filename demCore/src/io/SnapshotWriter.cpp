@@ -1,0 +1,131 @@
+#include "demcore/io/SnapshotWriter.hpp"
+#include "demcore/core/Error.hpp"
+#include <cstdio>
+#include <fstream>
+
+namespace demcore
+{
+
+std::string SnapshotWriter::groupName(std::int64_t k)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%08lld", static_cast<long long>(k));
+    return buf;
+}
+
+SnapshotWriter::SnapshotWriter(const std::string& path, const Parameters& p, const System& sys,
+                               const std::map<std::string, double>& derived, std::int64_t next)
+    : path_(path), next_(next)
+{
+    const bool reuse = next > 0 && std::ifstream(path).good();
+    if (reuse)
+    {
+        file_ = h5::openFile(path, true);
+        if (h5::readString(file_, "layout") != "demCore-snapshots")
+            throw IoError(path + " is not a demCore snapshot file");
+        h5::Handle snaps = h5::openGroup(file_, "snapshots");
+        for (const auto& name : h5::children(snaps))
+            if (std::stoll(name) >= next) h5::remove(snaps, name);
+        H5Fflush(file_, H5F_SCOPE_GLOBAL);
+        return;
+    }
+    next_ = 0;
+    file_ = h5::createFile(path);
+    h5::attribute(file_, "layout", std::string("demCore-snapshots"));
+    h5::attribute(file_, "layoutVersion", std::int64_t(1));
+    h5::attribute(file_, "creator", std::string("demCore"));
+    h5::attribute(file_, "creatorVersion", std::string(DEMCORE_VERSION));
+    {
+        h5::Handle g = h5::createGroup(file_, "parameters");
+        for (const auto& k : configKeys())
+        {
+            const std::string name = std::string(k.section) + "." + k.key;
+            std::visit([&](auto m) {
+                using T = std::decay_t<decltype(p.*m)>;
+                if constexpr (std::is_same_v<T, double>) h5::attribute(g, name, p.*m);
+                else if constexpr (std::is_same_v<T, std::int64_t>) h5::attribute(g, name, p.*m);
+                else if constexpr (std::is_same_v<T, bool>) h5::attribute(g, name, std::int64_t(p.*m));
+                else h5::attribute(g, name, p.*m);
+            }, k.member);
+        }
+        for (const auto& [name, value] : derived) h5::attribute(g, name, value);
+        h5::attribute(g, "config", toToml(p));
+    }
+    {
+        const ParticleSet& s = sys.particles();
+        h5::Handle g = h5::createGroup(file_, "particles");
+        std::vector<std::int64_t> id(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i) id[i] = std::int64_t(i);
+        h5::write(g, "id", id);
+        h5::write(g, "radius", s.radius);
+        h5::write(g, "mass", s.mass);
+        h5::write(g, "kind", s.kind);
+    }
+    {
+        h5::Handle g = h5::createGroup(file_, "walls");
+        std::vector<std::string> names;
+        for (const auto& w : sys.domain().walls()) names.push_back(w.name());
+        h5::write(g, "name", names);
+    }
+    h5::createGroup(file_, "snapshots");
+    H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void SnapshotWriter::write(const System& sys)
+{
+    const ParticleSet& s = sys.particles();
+    h5::Handle snaps = h5::openGroup(file_, "snapshots");
+    h5::Handle g = h5::createGroup(snaps, groupName(next_));
+    h5::attribute(g, "time", sys.time());
+    h5::attribute(g, "step", sys.stepCount());
+    h5::write(g, "position", s.x);
+    h5::write(g, "velocity", s.v);
+    h5::write(g, "angularVelocity", s.w);
+
+    std::vector<std::int32_t> ci, cj;
+    std::vector<Vec3> force, branch, point;
+    std::vector<std::int8_t> bridge;
+    const auto& pairs = sys.neighbours().pairs();
+    const auto& pf = sys.pairForces();
+    for (std::size_t k = 0; k < pairs.size() && k < pf.size(); ++k)
+    {
+        if (!(pf[k].flags & 1)) continue;
+        const auto& q = pairs[k];
+        const Vec3 b = s.x[q.i] - sys.imagePosition(q);
+        const double dist = norm(b);
+        const double overlap = s.radius[q.i] + s.radius[q.j] - dist;
+        ci.push_back(q.i);
+        cj.push_back(q.j);
+        force.push_back(pf[k].f);
+        branch.push_back(b);
+        point.push_back(s.x[q.i] - ((s.radius[q.i] - 0.5*overlap)/dist)*b);
+        bridge.push_back(std::int8_t((pf[k].flags & 2) ? 1 : 0));
+    }
+    const auto& wp = sys.neighbours().wallPairs();
+    const auto& wf = sys.wallForces();
+    for (std::size_t k = 0; k < wp.size() && k < wf.size(); ++k)
+    {
+        if (!(wf[k].flags & 1)) continue;
+        const auto& q = wp[k];
+        Vec3 n;
+        const double dist = sys.domain().walls()[q.wall].distance(s.x[q.i], n);
+        const double overlap = s.radius[q.i] - dist;
+        const Vec3 c = s.x[q.i] - (s.radius[q.i] - 0.5*overlap)*n;
+        ci.push_back(q.i);
+        cj.push_back(-1 - q.wall);
+        force.push_back(wf[k].f);
+        branch.push_back(s.x[q.i] - c);
+        point.push_back(c);
+        bridge.push_back(std::int8_t((wf[k].flags & 2) ? 1 : 0));
+    }
+    h5::write(g, "contact_i", ci);
+    h5::write(g, "contact_j", cj);
+    h5::write(g, "contact_force", force);
+    h5::write(g, "contact_branch", branch);
+    h5::write(g, "contact_point", point);
+    h5::write(g, "contact_bridge", bridge);
+    H5Fflush(file_, H5F_SCOPE_GLOBAL);
+    ++next_;
+}
+
+} // namespace demcore

@@ -1,0 +1,1 @@
+demcore_add_test(testDemCoreCli SOURCES testCli.cpp)

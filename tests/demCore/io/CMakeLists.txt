@@ -1,0 +1,1 @@
+demcore_add_test(testDemCoreIo SOURCES testConfig.cpp testCheckpoint.cpp)
