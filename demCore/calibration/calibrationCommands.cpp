@@ -1,0 +1,438 @@
+#include "calibrationCommands.hpp"
+
+#include "campaign.hpp"
+#include "cgOutput.hpp"
+#include "coarseGraining.hpp"
+#include "coefficientDictionary.hpp"
+#include "fitOutput.hpp"
+#include "rheologyFit.hpp"
+
+#include <cstdlib>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace demcore
+{
+
+namespace
+{
+
+using namespace calibration;
+
+constexpr double pi = 3.14159265358979323846;
+
+// Run an action; any error is printed with the command's name and turns
+// into CLI11's exit code 1
+template<class F>
+void guarded(const char* command, F&& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const CLI::ParseError&)
+    {
+        throw;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "demCore " << command << ": error: " << e.what() << "\n";
+        throw CLI::RuntimeError(1);
+    }
+}
+
+//- A run folder (holding snapshots.h5) or a snapshot file
+std::string snapshotPath(const std::string& arg)
+{
+    const fs::path p(arg);
+    if (fs::is_directory(p))
+    {
+        const fs::path f = p/"snapshots.h5";
+        if (!fs::exists(f))
+        {
+            throw std::runtime_error
+            (
+                "run folder '" + arg + "' has no snapshots.h5"
+            );
+        }
+        return f.string();
+    }
+    if (!fs::exists(p))
+    {
+        throw std::runtime_error
+        (
+            "'" + arg + "' is neither a run folder nor a snapshot file"
+        );
+    }
+    return p.string();
+}
+
+struct CgOptions
+{
+    std::vector<std::string> runs;
+    CgSettings s;
+    std::string kernel = "gaussian";
+    std::vector<double> rRange, zRange, exclR, exclZ;
+    double wedgeDeg = notSet;
+    double thetaDeg = notSet;
+    std::string output;
+    bool noCsv = false;
+};
+
+void addCg(CLI::App& app)
+{
+    auto o = std::make_shared<CgOptions>();
+    CLI::App* cg = app.add_subcommand
+    (
+        "cg",
+        "Coarse-grain snapshots over a time window on an axisymmetric (r, z) "
+        "grid; writes cg.h5 and cg.csv next to each run's snapshots"
+    );
+    cg->add_option("runs", o->runs, "run folders or snapshot files")
+        ->required();
+    cg->add_option("--t-start", o->s.tStart, "window start [s]");
+    cg->add_option("--t-end", o->s.tEnd, "window end [s]");
+    cg->add_option("--stride", o->s.stride, "use every n-th snapshot")
+        ->default_val(1);
+    cg->add_option("--nr", o->s.nr, "cells in r")->default_val(47);
+    cg->add_option("--nz", o->s.nz, "cells in z")->default_val(47);
+    cg->add_option("--kernel", o->kernel, "gaussian or lucy")
+        ->default_val("gaussian");
+    cg->add_option("--width", o->s.width,
+                   "kernel width w [m] (default: mean particle radius)");
+    cg->add_option("--cutoff", o->s.cutoff, "kernel cut-off [m] (default 3 w)");
+    cg->add_option("--r-range", o->rRange, "grid r range [m]")
+        ->expected(2);
+    cg->add_option("--z-range", o->zRange, "grid z range [m]")
+        ->expected(2);
+    cg->add_option("--wedge-angle", o->wedgeDeg,
+                   "wedge angle [deg] (default: parameters or estimated)");
+    cg->add_flag("--include-fixed", o->s.includeFixed,
+                 "count fixed wall particles in density and velocity");
+    cg->add_option("--stiffness", o->s.stiffness, "k [N/m] (default: run)");
+    cg->add_option("--gravity", o->s.gravity, "|g| [m/s^2] (default: run)");
+    cg->add_option("--sigma", o->s.surfaceTension,
+                   "surface tension [N/m] (default: run)");
+    cg->add_option("--contact-angle", o->thetaDeg,
+                   "contact angle [deg] (default: run, else 20)");
+    cg->add_option("--omega", o->s.rotationRate,
+                   "rotation rate [rev/s] (default: run)");
+    cg->add_option("--fill-height", o->s.fillHeight, "fill height H [m]");
+    cg->add_option("--exclude-r", o->exclR,
+                   "analysis region in r [m] (default 0.045 0.105)")
+        ->expected(2);
+    cg->add_option("--exclude-z", o->exclZ,
+                   "analysis region in z [m] (default 0.004 0.035)")
+        ->expected(2);
+    cg->add_option("--centre-fraction", o->s.centreFraction,
+                   "band centre: gammaDot > f gammaDot_max(z)")
+        ->default_val(0.8);
+    cg->add_option("--critical-fraction", o->s.criticalFraction,
+                   "critical state: gammaDot > f gammaDot_max(z)")
+        ->default_val(0.1);
+    cg->add_option("-o,--output", o->output,
+                   "output cg.h5 (one run only; default RUN/cg.h5)");
+    cg->add_flag("--no-csv", o->noCsv, "do not write the CSV table");
+
+    cg->callback([o]()
+    {
+        guarded("cg", [&]()
+        {
+            CgSettings s = o->s;
+            s.kernel = kernelTypeFromName(o->kernel);
+            if (o->rRange.size() == 2)
+            {
+                s.rLo = o->rRange[0];
+                s.rHi = o->rRange[1];
+            }
+            if (o->zRange.size() == 2)
+            {
+                s.zLo = o->zRange[0];
+                s.zHi = o->zRange[1];
+            }
+            if (o->exclR.size() == 2)
+            {
+                s.excludeRBelow = o->exclR[0];
+                s.excludeRAbove = o->exclR[1];
+            }
+            if (o->exclZ.size() == 2)
+            {
+                s.excludeZBelow = o->exclZ[0];
+                s.excludeZAbove = o->exclZ[1];
+            }
+            if (!std::isnan(o->wedgeDeg)) s.wedgeAngle = o->wedgeDeg*pi/180;
+            if (!std::isnan(o->thetaDeg)) s.contactAngle = o->thetaDeg*pi/180;
+            if (!o->output.empty() && o->runs.size() != 1)
+            {
+                throw std::runtime_error("--output needs exactly one run");
+            }
+            for (const std::string& run : o->runs)
+            {
+                const std::string snap = snapshotPath(run);
+                const SnapshotFile file(snap);
+                const CgResult res = coarseGrain(file, s);
+                const fs::path out = o->output.empty()
+                    ? fs::path(snap).parent_path()/"cg.h5"
+                    : fs::path(o->output);
+                writeCgH5(res, out.string());
+                if (!o->noCsv)
+                {
+                    fs::path csv = out;
+                    csv.replace_extension(".csv");
+                    writeCgCsv(res, csv.string());
+                }
+                std::cout << "demCore cg: " << snap << ": " << res.nSnapshots
+                          << " snapshots (t = " << res.tFirst << " .. "
+                          << res.tLast << " s), " << res.nr << " x " << res.nz
+                          << " cells, " << res.nCentre << " band-centre / "
+                          << res.nCritical << " critical-state cells, p_mean = "
+                          << res.pMean << " Pa, Bo_g = "
+                          << res.globalBondNumber << " -> " << out.string()
+                          << "\n";
+            }
+        });
+    });
+}
+
+//- A cg.h5 file or a run folder holding one
+std::string cgPath(const std::string& arg)
+{
+    const fs::path p(arg);
+    if (fs::is_directory(p))
+    {
+        const fs::path f = p/"cg.h5";
+        if (!fs::exists(f))
+        {
+            throw std::runtime_error
+            (
+                "folder '" + arg + "' has no cg.h5 (run demCore cg first)"
+            );
+        }
+        return f.string();
+    }
+    if (!fs::exists(p))
+    {
+        throw std::runtime_error("'" + arg + "' is neither a folder nor a file");
+    }
+    return p.string();
+}
+
+struct FitOptions
+{
+    std::vector<std::string> inputs;
+    std::string outDir = ".";
+    std::string dictionary = "granularCoefficients";
+    bool noPlots = false;
+    FitSettings s;
+};
+
+std::string fmt(double v, int prec = 4)
+{
+    std::ostringstream os;
+    os.precision(prec);
+    os << v;
+    return os.str();
+}
+
+void printReport(const FitReport& rep)
+{
+    const rh::Coefficients paper;
+    std::cout << "demCore fit: coefficients (value +- standard error, "
+                 "points, stage; paper appendix)\n";
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+        const CoefficientEstimate& e = rep.estimates[k];
+        std::cout << "  " << key.key << " = "
+                  << fmt(rep.coefficients.*(key.member), 6);
+        if (e.fitted)
+        {
+            std::cout << " +- " << fmt(e.stdError, 3) << " (" << e.nPoints
+                      << " points, " << e.stage << ")";
+        }
+        else
+        {
+            std::cout << " (fixed)";
+        }
+        std::cout << "; paper " << paper.*(key.member) << "\n";
+    }
+    for (const StageResult& st : rep.stages)
+    {
+        std::cout << "  stage " << st.name << ": " << st.message << "\n";
+    }
+    for (const std::string& m : rep.messages)
+    {
+        std::cout << "  note: " << m << "\n";
+    }
+    for (std::size_t k = 0; k < rep.runs.size(); ++k)
+    {
+        const RunSummary& r = rep.runs[k];
+        std::cout << "  run " << k << " " << r.source << ": sigma "
+                  << r.surfaceTension << " N/m, Bo_g " << fmt(r.BoG, 3);
+        if (r.powerLaw.fitted)
+        {
+            std::cout << ", alpha - 1 = " << fmt(r.powerLaw.alphaMinus1, 3)
+                      << " +- " << fmt(r.powerLaw.seAlphaMinus1, 2);
+        }
+        if (r.band.widthFitted)
+        {
+            std::cout << ", W_top = " << fmt(r.band.Wtop, 3) << " m, beta = "
+                      << fmt(r.band.beta, 3) << " +- "
+                      << fmt(r.band.seBeta, 2);
+        }
+        std::cout << "\n";
+    }
+}
+
+void addFit(CLI::App& app)
+{
+    auto o = std::make_shared<FitOptions>();
+    CLI::App* fit = app.add_subcommand
+    (
+        "fit",
+        "Fit the generalized rheology to coarse-grained runs; writes the "
+        "OpenFOAM dictionary granularCoefficients, fit.h5, CSV tables, plots"
+    );
+    fit->add_option("inputs", o->inputs, "cg.h5 files or run folders")
+        ->required();
+    fit->add_option("-o,--output-dir", o->outDir, "output folder")
+        ->default_val(".");
+    fit->add_option("--dictionary", o->dictionary, "dictionary file name")
+        ->default_val("granularCoefficients");
+    fit->add_flag("--no-plots", o->noPlots, "do not draw the PNG plots");
+    fit->add_option("--passes", o->s.nPasses,
+                    "passes of the fit sequence (1: the paper's single pass)")
+        ->default_val(3);
+    fit->add_option("--pg-star-bulk", o->s.pgStarBulk,
+                    "mu_I data: pg* at least")->default_val(10);
+    fit->add_option("--p-star-creep-min", o->s.pStarCreepMin,
+                    "f_q data: p* above")->default_val(0.003);
+    fit->add_option("--p-star-large", o->s.pStarLarge,
+                    "power law data: p* at least")->default_val(0.006);
+    fit->add_option("--softness-span", o->s.softnessSpan,
+                    "fit beta, pStar_o when max p* >= this x pStar_o")
+        ->default_val(0.1);
+    fit->add_option("--max-relative-error", o->s.maxRelativeError,
+                    "accept a coefficient when its standard error is below "
+                    "this x its value")->default_val(1.0);
+
+    fit->callback([o]()
+    {
+        guarded("fit", [&]()
+        {
+            std::vector<CgResult> runs;
+            for (const std::string& in : o->inputs)
+            {
+                runs.push_back(readCgH5(cgPath(in)));
+            }
+            const FitReport rep = fitRheology(runs, o->s);
+            fs::create_directories(o->outDir);
+            const fs::path dir(o->outDir);
+            writeCoefficientDictionary(rep, (dir/o->dictionary).string());
+            writeFitH5(rep, runs, (dir/"fit.h5").string());
+            writeFitCsv(rep, dir.string());
+            printReport(rep);
+            std::cout << "demCore fit: wrote " << (dir/o->dictionary).string()
+                      << ", fit.h5, coefficients.csv, points.csv, runs.csv, "
+                         "shearBand.csv in " << dir.string() << "\n";
+            if (!o->noPlots)
+            {
+                const std::string cmd = "/usr/bin/python3 '"
+                    DEMCORE_CALIBRATION_SCRIPTS "/plotCalibration.py' '"
+                    + (dir/"fit.h5").string() + "' '" + dir.string() + "'";
+                if (std::system(cmd.c_str()) != 0)
+                {
+                    std::cerr << "demCore fit: warning: the plots failed ("
+                              << cmd << "); the fit results are written\n";
+                }
+            }
+        });
+    });
+}
+
+//- The engine's executable: this program when it is demCore, else a
+//  demCore next to it, else demCore on PATH
+std::string defaultDemCore()
+{
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+    {
+        if (self.filename() == "demCore") return self.string();
+        for (const fs::path& p : {self.parent_path()/"demCore",
+                                  self.parent_path().parent_path()/"demCore"})
+        {
+            if (fs::exists(p)) return p.string();
+        }
+    }
+    return "demCore";
+}
+
+void addCalibrate(CLI::App& app)
+{
+    struct Options
+    {
+        std::string campaign;
+        std::string output;
+        CalibrateOptions o;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cal = app.add_subcommand
+    (
+        "calibrate",
+        "Run a campaign (demCore/cases/quick.toml, paper.toml): the DEM runs "
+        "(resumable, in parallel), then cg and fit, the dictionary and plots"
+    );
+    cal->add_option("campaign", o->campaign,
+                    "campaign file, or the name of one in demCore/cases")
+        ->required();
+    cal->add_option("-o,--output", o->output,
+                    "campaign folder (default: the campaign's 'output')");
+    cal->add_flag("--dry-run", o->o.dryRun,
+                  "write the run configurations and print one command per "
+                  "run (for a scheduler); run nothing");
+    cal->add_option("-j,--jobs", o->o.jobs,
+                    "runs at a time (default: the campaign's, else cores / "
+                    "threadsPerRun)");
+    cal->add_option("--demcore", o->o.demCore,
+                    "the engine's executable (default: this demCore)");
+    cal->add_flag("--no-plots", o->o.noPlots, "do not draw the PNG plots");
+    cal->callback([o]()
+    {
+        guarded("calibrate", [&]()
+        {
+            std::string file = o->campaign;
+            if (!fs::exists(file))
+            {
+                const fs::path shipped =
+                    fs::path(DEMCORE_CALIBRATION_CASES)/(file + ".toml");
+                if (fs::exists(shipped)) file = shipped.string();
+            }
+            const Campaign c = loadCampaign(file, o->output);
+            CalibrateOptions opt = o->o;
+            if (opt.demCore.empty()) opt.demCore = defaultDemCore();
+            if (calibrate(c, opt) != 0) throw CLI::RuntimeError(1);
+        });
+    });
+}
+
+} // namespace
+
+
+void addCalibrationCommands(CLI::App& app)
+{
+    addCg(app);
+    addFit(app);
+    addCalibrate(app);
+}
+
+} // namespace demcore
