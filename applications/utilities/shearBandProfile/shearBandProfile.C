@@ -17,16 +17,77 @@ Description
     The table has the column layout `demCore bandfit` reads, so the same erf
     fit omega = A + B erf((r - R_c)/W) runs on DEM and continuum fields.
 
+    With -torque '(patch ...)' it also writes the torque about the axis that
+    each driving boundary exerts on the material, from the viscous stress
+        tau = rho_bulk nu twoSymm(grad U)
+    at the faces (grad U on a patch: cell tangential derivatives with the
+    face-normal derivative snGrad, as fvc::grad gives; nu: the field the
+    viscosity model writes): T = sum_f (x_f x (tau_f . S_f)) . e_z. The
+    pressure gives no torque about the axis. The wedge's value is scaled to
+    the full cell by 2 pi / (wedge angle), the angle measured between the
+    two wedge patches. rho_bulk: -rhoBulk, else generalizedMuICoeffs of
+    constant/transportProperties (rhoBulk, or solidFraction rho_particle).
+
 Usage
     shearBandProfile -Omega 0.01 [-fields '(I mu Bo)'] [-time ..] [-latestTime]
+        [-torque '(outerWall bottomRotating)' [-rhoBulk 1200]]
 
-    Output: postProcessing/shearBandProfile/<time>/cells.csv
+    Output: postProcessing/shearBandProfile/<time>/cells.csv (and torque.csv)
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "OFstream.H"
 #include "timeSelector.H"
+#include "wedgePolyPatch.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+// Opening angle of the axisymmetric wedge [rad], from its two wedge patches
+static scalar wedgeOpeningAngle(const fvMesh& mesh)
+{
+    DynamicList<vector> normals;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<wedgePolyPatch>(pp))
+        {
+            normals.append(refCast<const wedgePolyPatch>(pp).n());
+        }
+    }
+    if (normals.size() != 2)
+    {
+        FatalErrorInFunction
+            << "-torque needs an axisymmetric wedge mesh with two wedge"
+            << " patches; found " << normals.size() << exit(FatalError);
+    }
+    // outward normals of the two planes: the opening is pi minus their angle
+    return constant::mathematical::pi
+         - Foam::acos(max(-1.0, min(1.0, normals[0] & normals[1])));
+}
+
+static scalar bulkDensity(const Time& runTime, const argList& args)
+{
+    scalar rhoBulk = 0;
+    if (args.readIfPresent("rhoBulk", rhoBulk))
+    {
+        return rhoBulk;
+    }
+    IOdictionary transportProperties
+    (
+        IOobject
+        (
+            "transportProperties", runTime.constant(), runTime,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    );
+    const dictionary& coeffs =
+        transportProperties.subDict("generalizedMuICoeffs");
+    if (coeffs.readIfPresent("rhoBulk", rhoBulk))
+    {
+        return rhoBulk;
+    }
+    return coeffs.get<scalar>("solidFraction")*coeffs.get<scalar>("rho_particle");
+}
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -42,6 +103,16 @@ int main(int argc, char *argv[])
     argList::addOption
     (
         "Omega", "scalar", "rotation rate of the driving walls [rev/s]"
+    );
+    argList::addOption
+    (
+        "torque", "wordList",
+        "patches whose torque about the axis to write (needs the nu field)"
+    );
+    argList::addOption
+    (
+        "rhoBulk", "scalar",
+        "bulk density [kg/m^3] of the torque (default: transportProperties)"
     );
     argList::addOption
     (
@@ -67,6 +138,8 @@ int main(int argc, char *argv[])
     }
     wordList fieldNames({"p"});
     args.readIfPresent("fields", fieldNames);
+    wordList torquePatches;
+    args.readIfPresent("torque", torquePatches);
 
     instantList timeDirs = timeSelector::select0(runTime, args);
 
@@ -134,6 +207,52 @@ int main(int argc, char *argv[])
             os  << nl;
         }
         Info<< "    wrote " << os.name() << endl;
+
+        if (torquePatches.size())
+        {
+            const scalar rhoBulk = bulkDensity(runTime, args);
+            const scalar toFullCell =
+                constant::mathematical::twoPi/wedgeOpeningAngle(mesh);
+            volScalarField nu
+            (
+                IOobject("nu", runTime.timeName(), mesh, IOobject::MUST_READ),
+                mesh
+            );
+            const volTensorField gradU(fvc::grad(U));
+
+            OFstream ts(dir/"torque.csv");
+            ts.precision(10);
+            ts  << "patch,torqueWedge,torqueFullCell" << nl;
+            scalar total = 0;
+            for (const word& name : torquePatches)
+            {
+                const label patchi = mesh.boundaryMesh().findPatchID(name);
+                if (patchi < 0)
+                {
+                    FatalErrorInFunction
+                        << "-torque: no patch '" << name << "'; patches are "
+                        << mesh.boundaryMesh().names() << exit(FatalError);
+                }
+                const vectorField& Cf = mesh.Cf().boundaryField()[patchi];
+                const vectorField& Sf = mesh.Sf().boundaryField()[patchi];
+                const tensorField& gradUp = gradU.boundaryField()[patchi];
+                const scalarField& nup = nu.boundaryField()[patchi];
+                scalar T = 0;
+                forAll(Cf, facei)
+                {
+                    const vector force =
+                        rhoBulk*nup[facei]*(twoSymm(gradUp[facei]) & Sf[facei]);
+                    T += (Cf[facei] ^ force).z();
+                }
+                reduce(T, sumOp<scalar>());
+                total += T;
+                ts  << name << ',' << T << ',' << T*toFullCell << nl;
+                Info<< "    torque on " << name << ": " << T*toFullCell
+                    << " N m (full cell)" << endl;
+            }
+            ts  << "total," << total << ',' << total*toFullCell << nl;
+            Info<< "    wrote " << ts.name() << endl;
+        }
     }
 
     Info<< "End\n" << endl;
