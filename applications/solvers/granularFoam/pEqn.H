@@ -57,16 +57,4 @@ U = HbyA - rAtU*fvc::grad(p_rgh);
 U.correctBoundaryConditions();
 fvOptions.correct(U);
 
-// The absolute pressure [Pa] for the rheology and the output
-p = rhoBulk*(p_rgh + gh);
-
-if (p_rgh.needReference())
-{
-    p += dimensionedScalar
-    (
-        "p",
-        p.dimensions(),
-        pRefValue - getRefCellValue(p, pRefCell)
-    );
-    p_rgh = p/rhoBulk - gh;
-}
+#include "absolutePressure.H"

@@ -76,6 +76,41 @@ Foam::scalar relaxInLogSpace
     return nuNew;
 }
 
+// FatalIOError: "'KEY' = VALUE is out of range: allowed RANGE" and the file
+void rangeError
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const std::string& allowed
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "'" << key << "' = " << value << " is out of range: allowed "
+        << allowed.c_str() << nl
+        << "    in dictionary " << dict.name() << exit(FatalIOError);
+}
+
+// Which of two alternatives a dictionary gives: true for the first; a
+// FatalIOError when it gives both or neither
+bool firstOfAlternatives
+(
+    const dictionary& dict,
+    const bool hasFirst,
+    const bool hasSecond,
+    const char* alternatives
+)
+{
+    if (hasFirst == hasSecond)
+    {
+        FatalIOErrorInFunction(dict)
+            << "give exactly one of " << alternatives << "; found "
+            << (hasFirst ? "both" : "neither") << nl
+            << "    in dictionary " << dict.name() << exit(FatalIOError);
+    }
+    return hasFirst;
+}
+
 // A positive scalar entry, or a FatalIOError naming the range
 Foam::scalar readPositive
 (
@@ -87,10 +122,7 @@ Foam::scalar readPositive
     const Foam::scalar v = dict.get<Foam::scalar>(key);
     if (!(allowZero ? v >= 0 : v > 0))
     {
-        FatalIOErrorInFunction(dict)
-            << "'" << key << "' = " << v << " is out of range: allowed "
-            << key << (allowZero ? " >= 0" : " > 0") << nl
-            << "    in dictionary " << dict.name() << Foam::exit(Foam::FatalIOError);
+        rangeError(dict, key, v, key + (allowZero ? " >= 0" : " > 0"));
     }
     return v;
 }
@@ -105,16 +137,12 @@ Foam::scalar Foam::viscosityModels::generalizedMuI::bulkDensity
     const dictionary& dict
 )
 {
-    const bool hasRho = dict.found("rhoBulk");
-    const bool hasFraction = dict.found("solidFraction");
-    if (hasRho == hasFraction)
-    {
-        FatalIOErrorInFunction(dict)
-            << "give exactly one of 'rhoBulk' [kg/m^3] and 'solidFraction'"
-            << " (rho_bulk = solidFraction*rho_particle); found "
-            << (hasRho ? "both" : "neither") << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
-    }
+    const bool hasRho = firstOfAlternatives
+    (
+        dict, dict.found("rhoBulk"), dict.found("solidFraction"),
+        "'rhoBulk' [kg/m^3] and 'solidFraction'"
+        " (rho_bulk = solidFraction*rho_particle)"
+    );
     if (hasRho)
     {
         return readPositive(dict, "rhoBulk", false);
@@ -122,10 +150,7 @@ Foam::scalar Foam::viscosityModels::generalizedMuI::bulkDensity
     const scalar phi = dict.get<scalar>("solidFraction");
     if (!(phi > 0 && phi <= 1))
     {
-        FatalIOErrorInFunction(dict)
-            << "'solidFraction' = " << phi << " is out of range: allowed"
-            << " 0 < solidFraction <= 1" << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
+        rangeError(dict, "solidFraction", phi, "0 < solidFraction <= 1");
     }
     return phi*readPositive(dict, "rho_particle", false);
 }
@@ -170,16 +195,14 @@ Foam::viscosityModels::generalizedMuI::readModel(const dictionary& dict)
     m.k = dict.get<scalar>("k");
     m.g = dict.get<scalar>("g");
 
-    const bool hasForce = dict.found("capillaryForceMax");
-    const bool hasSigma = dict.found("sigma") || dict.found("contactAngle");
-    if (hasForce == hasSigma)
-    {
-        FatalIOErrorInFunction(dict)
-            << "give either 'capillaryForceMax' [N], or 'sigma' [N/m] and"
-            << " 'contactAngle' [degrees]; found "
-            << (hasForce ? "both" : "neither") << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
-    }
+    const bool hasForce = firstOfAlternatives
+    (
+        dict,
+        dict.found("capillaryForceMax"),
+        dict.found("sigma") || dict.found("contactAngle"),
+        "'capillaryForceMax' [N] and 'sigma' [N/m] with 'contactAngle'"
+        " [degrees]"
+    );
     if (hasForce)
     {
         m.capillaryForceMax = readPositive(dict, "capillaryForceMax", true);
@@ -190,10 +213,11 @@ Foam::viscosityModels::generalizedMuI::readModel(const dictionary& dict)
         const scalar theta = dict.get<scalar>("contactAngle");
         if (!(theta >= 0 && theta <= 90))
         {
-            FatalIOErrorInFunction(dict)
-                << "'contactAngle' = " << theta << " is out of range:"
-                << " allowed 0 <= contactAngle <= 90 (degrees)" << nl
-                << "    in dictionary " << dict.name() << exit(FatalIOError);
+            rangeError
+            (
+                dict, "contactAngle", theta,
+                "0 <= contactAngle <= 90 (degrees)"
+            );
         }
         // Equal spheres: R = d/2
         m.capillaryForceMax =
@@ -237,31 +261,25 @@ void Foam::viscosityModels::generalizedMuI::readSettings
 
     if (!(strainRateMin_ > 0))
     {
-        FatalIOErrorInFunction(dict)
-            << "'strainRateMin' = " << strainRateMin_ << " is out of range:"
-            << " allowed strainRateMin > 0 [1/s]" << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
+        rangeError
+        (
+            dict, "strainRateMin", strainRateMin_, "strainRateMin > 0 [1/s]"
+        );
     }
     if (!(pgStarMin_ >= 0))
     {
-        FatalIOErrorInFunction(dict)
-            << "'pgStarMin' = " << pgStarMin_ << " is out of range:"
-            << " allowed pgStarMin >= 0" << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
+        rangeError(dict, "pgStarMin", pgStarMin_, "pgStarMin >= 0");
     }
     if (!(nuMax_ > 0))
     {
-        FatalIOErrorInFunction(dict)
-            << "'nuMax' = " << nuMax_ << " is out of range:"
-            << " allowed nuMax > 0 [m^2/s]" << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
+        rangeError(dict, "nuMax", nuMax_, "nuMax > 0 [m^2/s]");
     }
     if (!(nuRelaxation_ > 0 && nuRelaxation_ <= 1))
     {
-        FatalIOErrorInFunction(dict)
-            << "'nuRelaxation' = " << nuRelaxation_ << " is out of range:"
-            << " allowed 0 < nuRelaxation <= 1" << nl
-            << "    in dictionary " << dict.name() << exit(FatalIOError);
+        rangeError
+        (
+            dict, "nuRelaxation", nuRelaxation_, "0 < nuRelaxation <= 1"
+        );
     }
 
     writeFields_ = dict.getOrDefault<wordList>("writeFields", wordList());
