@@ -44,6 +44,9 @@ n = len(y)
 U = ff.read_field(case, t, "U", n)[:, 0]
 nu = ff.read_field(case, t, "nu", n)
 p = ff.read_field(case, t, "p", n)
+with open(os.path.join(case, t, "p")) as f:
+    if "[0 2 -2 0 0 0 0]" in f.read():   # kinematic p (stock pimpleFoam)
+        p = p*rho_bulk
 I_model = ff.read_field(case, t, "I", n)
 mu_model = ff.read_field(case, t, "mu", n)
 
@@ -75,5 +78,6 @@ print("  max relative error of the written I, mu fields: %.3e" % worst_fields)
 print("  max deviation of du/dy from uniform: %.3e" % linearity)
 ok = worst < TOL and worst_fields < TOL and linearity < 1e-6 \
     and np.all(np.abs(p/100.0 - 1.0) < 1e-9)
+print("  max |p/100 Pa - 1|: %.3e" % np.max(np.abs(p/100.0 - 1.0)))
 print("  %s" % ("PASS" if ok else "FAIL"))
 sys.exit(0 if ok else 1)
