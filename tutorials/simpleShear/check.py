@@ -47,8 +47,9 @@ p = ff.read_field(case, t, "p", n)
 with open(os.path.join(case, t, "p")) as f:
     if "[0 2 -2 0 0 0 0]" in f.read():   # kinematic p (stock pimpleFoam)
         p = p*rho_bulk
-I_model = ff.read_field(case, t, "I", n)
-mu_model = ff.read_field(case, t, "mu", n)
+written = os.path.exists(os.path.join(case, t, "I"))
+I_model = ff.read_field(case, t, "I", n) if written else np.ones(n)
+mu_model = ff.read_field(case, t, "mu", n) if written else np.ones(n)
 
 order = np.argsort(y)
 y, U, nu, p = y[order], U[order], nu[order], p[order]
@@ -62,8 +63,9 @@ for i in range(n):
     I, ps, pgs, Bo = m.numbers(0.5*dudy[i], p[i])
     mu_ref = pr.friction(I, ps, pgs, Bo, c, cohesion=wet)
     worst = max(worst, abs(tau/p[i]/mu_ref - 1.0))
-    worst_fields = max(worst_fields, abs(mu_model[i]/mu_ref - 1.0),
-                       abs(I_model[i]/I - 1.0))
+    if written:
+        worst_fields = max(worst_fields, abs(mu_model[i]/mu_ref - 1.0),
+                           abs(I_model[i]/I - 1.0))
 linearity = np.max(np.abs(dudy/np.mean(dudy) - 1.0))
 I0, ps0, pgs0, Bo0 = m.numbers(0.5*np.mean(dudy), np.mean(p))
 
@@ -74,7 +76,11 @@ print("  I = %.6g, p* = %.6g, pg* = %.6g, Bo = %.6g, mu_ref = %.10g"
                                          cohesion=wet)))
 print("  max relative error of |tau|/p against mu(I): %.3e (tolerance %g)"
       % (worst, TOL))
-print("  max relative error of the written I, mu fields: %.3e" % worst_fields)
+if written:
+    print("  max relative error of the written I, mu fields: %.3e"
+          % worst_fields)
+else:
+    print("  no output fields asked for (the model's stress-only path)")
 print("  max deviation of du/dy from uniform: %.3e" % linearity)
 ok = worst < TOL and worst_fields < TOL and linearity < 1e-6 \
     and np.all(np.abs(p/100.0 - 1.0) < 1e-9)

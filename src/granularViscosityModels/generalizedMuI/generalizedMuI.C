@@ -304,12 +304,14 @@ void Foam::viscosityModels::generalizedMuI::readSettings
 
 void Foam::viscosityModels::generalizedMuI::makeOutputs()
 {
+    anyOutput_ = false;
     outputs_.clear();
     outputs_.setSize(nOutputs);
     for (label i = 0; i < nOutputs; ++i)
     {
         if (writeFields_.found(outputNames[i]))
         {
+            anyOutput_ = true;
             outputs_.set
             (
                 i,
@@ -393,7 +395,17 @@ Foam::viscosityModels::generalizedMuI::evaluate
     }
 
     const gr::ShearRate gammaDot = gr::ShearRate::fromOpenFOAMStrainRate(sr);
-    r.eval = model_.evaluate(gammaDot, p);   // throws for p* > p_o*
+    // The core throws for p* > p_o*. Without output fields only the stress
+    // is needed: shearStress() evaluates the law once, evaluate() also
+    // fills mu, eta and eta* for the output fields
+    if (anyOutput_)
+    {
+        r.eval = model_.evaluate(gammaDot, p);
+    }
+    else
+    {
+        r.eval.shearStress = model_.shearStress(gammaDot, p);
+    }
     r.nu = gr::kinematicViscosityOpenFOAM
     (
         r.eval.shearStress, gammaDot, rhoBulk_
@@ -420,8 +432,8 @@ void Foam::viscosityModels::generalizedMuI::calcNu()
     // One point: evaluate, relax, store; a domain error names the point
     auto update =
         [&](scalar& nu, const scalar srValue, const scalar pValue,
-            const word& where, const label index, const label facei,
-            const vector& position) -> pointResult
+            const label patchi, const label index, const vector& position)
+        -> pointResult
         {
             pointResult r;
             try
@@ -430,12 +442,16 @@ void Foam::viscosityModels::generalizedMuI::calcNu()
             }
             catch (const std::domain_error& e)
             {
-                FatalErrorInFunction
-                    << e.what() << nl
-                    << "    at " << where << " " << index;
-                if (facei >= 0)
+                FatalErrorInFunction << e.what() << nl << "    at ";
+                if (patchi < 0)
                 {
-                    FatalError << " face " << facei;
+                    FatalError << "cell " << index;
+                }
+                else
+                {
+                    FatalError
+                        << "patch " << U_.mesh().boundary()[patchi].name()
+                        << " face " << index;
                 }
                 FatalError
                     << " (position " << position << ", p = "
@@ -454,10 +470,10 @@ void Foam::viscosityModels::generalizedMuI::calcNu()
     {
         const pointResult r = update
         (
-            nuCells[celli], sr[celli], p[celli], "cell", celli, -1,
+            nuCells[celli], sr[celli], p[celli], -1, celli,
             mesh.C()[celli]
         );
-        for (label i = 0; i < nOutputs; ++i)
+        for (label i = 0; anyOutput_ && i < nOutputs; ++i)
         {
             if (outputs_.set(i))
             {
@@ -482,7 +498,7 @@ void Foam::viscosityModels::generalizedMuI::calcNu()
             const pointResult r = update
             (
                 nuP[facei], srP[facei], pP[facei],
-                "patch " + nuP.patch().name(), patchi, facei, Cf[facei]
+                patchi, facei, Cf[facei]
             );
             for (label i = 0; i < nOutputs; ++i)
             {
@@ -530,6 +546,7 @@ Foam::viscosityModels::generalizedMuI::generalizedMuI
     nuRelaxation_(1),
     writeFields_(),
     outputs_(),
+    anyOutput_(false),
     haveOld_(false),
     nu_
     (

@@ -66,7 +66,8 @@ Description
         nuRelaxation    1;      // log-space relaxation factor in (0, 1]
 
         // Optional output fields, written with the time directories:
-        // any of I mu pStar pgStar Bo etaStar regularisation
+        // any of I mu pStar pgStar Bo etaStar regularisation (without
+        // any, only the core's shearStress() is evaluated: cheaper)
         writeFields     (I mu regularisation);
     }
     \endverbatim
@@ -186,6 +187,7 @@ private:
         //- Requested output fields
         wordList writeFields_;
         PtrList<volScalarField> outputs_;
+        bool anyOutput_;
 
         //- Whether nu_ holds a previous iterate (for the relaxation)
         bool haveOld_;
