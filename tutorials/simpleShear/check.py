@@ -44,8 +44,12 @@ n = len(y)
 U = ff.read_field(case, t, "U", n)[:, 0]
 nu = ff.read_field(case, t, "nu", n)
 p = ff.read_field(case, t, "p", n)
-I_model = ff.read_field(case, t, "I", n)
-mu_model = ff.read_field(case, t, "mu", n)
+with open(os.path.join(case, t, "p")) as f:
+    if "[0 2 -2 0 0 0 0]" in f.read():   # kinematic p (stock pimpleFoam)
+        p = p*rho_bulk
+written = os.path.exists(os.path.join(case, t, "I"))
+I_model = ff.read_field(case, t, "I", n) if written else np.ones(n)
+mu_model = ff.read_field(case, t, "mu", n) if written else np.ones(n)
 
 order = np.argsort(y)
 y, U, nu, p = y[order], U[order], nu[order], p[order]
@@ -59,8 +63,9 @@ for i in range(n):
     I, ps, pgs, Bo = m.numbers(0.5*dudy[i], p[i])
     mu_ref = pr.friction(I, ps, pgs, Bo, c, cohesion=wet)
     worst = max(worst, abs(tau/p[i]/mu_ref - 1.0))
-    worst_fields = max(worst_fields, abs(mu_model[i]/mu_ref - 1.0),
-                       abs(I_model[i]/I - 1.0))
+    if written:
+        worst_fields = max(worst_fields, abs(mu_model[i]/mu_ref - 1.0),
+                           abs(I_model[i]/I - 1.0))
 linearity = np.max(np.abs(dudy/np.mean(dudy) - 1.0))
 I0, ps0, pgs0, Bo0 = m.numbers(0.5*np.mean(dudy), np.mean(p))
 
@@ -71,9 +76,14 @@ print("  I = %.6g, p* = %.6g, pg* = %.6g, Bo = %.6g, mu_ref = %.10g"
                                          cohesion=wet)))
 print("  max relative error of |tau|/p against mu(I): %.3e (tolerance %g)"
       % (worst, TOL))
-print("  max relative error of the written I, mu fields: %.3e" % worst_fields)
+if written:
+    print("  max relative error of the written I, mu fields: %.3e"
+          % worst_fields)
+else:
+    print("  no output fields asked for (the model's stress-only path)")
 print("  max deviation of du/dy from uniform: %.3e" % linearity)
 ok = worst < TOL and worst_fields < TOL and linearity < 1e-6 \
     and np.all(np.abs(p/100.0 - 1.0) < 1e-9)
+print("  max |p/100 Pa - 1|: %.3e" % np.max(np.abs(p/100.0 - 1.0)))
 print("  %s" % ("PASS" if ok else "FAIL"))
 sys.exit(0 if ok else 1)
