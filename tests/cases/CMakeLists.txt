@@ -49,3 +49,8 @@ granular_add_case(inclinedPlane.refinement.bagnold inclinedPlane LONG
     TIMEOUT 900 ARGS refinement bagnold)
 granular_add_case(inclinedPlane.refinement.fullLaw inclinedPlane LONG
     TIMEOUT 900 ARGS refinement fullLaw)
+
+# The split-bottom cell (issue 6), short variant: 2 mm cells, steady state,
+# torque balance, band shape, and serial vs mpirun -np 2
+granular_add_case(splitBottomCell splitBottomCell TIMEOUT 400 PROCESSORS 2
+    ARGS -cellSize 0.002 -parallel)
