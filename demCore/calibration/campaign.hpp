@@ -3,13 +3,16 @@
 // A campaign file (TOML, demCore/cases/quick.toml, paper.toml) names an
 // engine configuration (the base) and a list of runs, each a set of
 // overrides of the base's keys ("section.key" = value). calibrate
-//   1. writes every run's configuration, CAMPAIGN_DIR/<run>/config.toml;
+//   1. writes every run's configuration, CAMPAIGN_DIR/configs/<run>.toml;
 //   2. prepares one settled packing from the base (demCore prepare) that
-//      every run starts from (sharedPacking = true), unless present;
+//      every run starts from (sharedPacking = true), unless present; runs
+//      that change a key of the engine's packing identity (geometry except
+//      rotationRate, particles, physics, preparation, run.seed) prepare
+//      their own;
 //   3. runs `demCore run <config> -d <run dir>` for every run, each its own
 //      process, `jobs` at a time (default: cores / threadsPerRun), output in
-//      <run dir>/log.run; a run that finished (marker <run dir>/run.done
-//      with an unchanged config) is not redone, an interrupted one resumes
+//      <run dir>/log.calibrate; a run that finished (the engine's marker
+//      <run dir>/done, config unchanged) is not redone, an interrupted one resumes
 //      from its checkpoint (the engine's own resume), a changed config
 //      starts fresh;
 //   4. coarse-grains every run ([cg] settings) and fits them all ([fit]),

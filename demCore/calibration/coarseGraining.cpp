@@ -344,6 +344,9 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
             throw std::invalid_argument
             (
                 "snapshot file '" + file.path() + "': " + m
+              + (geo ? " (the paper's analysis region scaled to this cell: "
+                       "give --exclude-r / --exclude-z, or excludeR / "
+                       "excludeZ in a campaign's [cg])" : "")
             );
         }
     }

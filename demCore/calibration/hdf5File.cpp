@@ -281,6 +281,7 @@ std::string H5File::readAttributeString
     {
         H5Id mt(H5Tcopy(H5T_C_S1));
         H5Tset_size(mt.get(), H5T_VARIABLE);
+        H5Tset_cset(mt.get(), H5Tget_cset(t.get()));   // ASCII or UTF-8
         char* buf = nullptr;
         if (H5Aread(a.get(), mt.get(), &buf) < 0)
         {
@@ -294,6 +295,7 @@ std::string H5File::readAttributeString
     std::string s(n, '\0');
     H5Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt.get(), n);
+    H5Tset_cset(mt.get(), H5Tget_cset(t.get()));
     if (H5Aread(a.get(), mt.get(), &s[0]) < 0)
     {
         fail("cannot read string attribute '" + name + "'");
@@ -373,6 +375,7 @@ std::vector<std::string> H5File::readStrings(const std::string& dataset) const
         std::vector<char*> buf(static_cast<std::size_t>(n), nullptr);
         H5Id mt(H5Tcopy(H5T_C_S1));
         H5Tset_size(mt.get(), H5T_VARIABLE);
+        H5Tset_cset(mt.get(), H5Tget_cset(t.get()));
         H5Dread(d.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
         for (char* c : buf)
         {
@@ -385,6 +388,7 @@ std::vector<std::string> H5File::readStrings(const std::string& dataset) const
     std::vector<char> buf(len*static_cast<std::size_t>(n), '\0');
     H5Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt.get(), len);
+    H5Tset_cset(mt.get(), H5Tget_cset(t.get()));
     H5Dread(d.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
     for (hssize_t i = 0; i < n; ++i)
     {

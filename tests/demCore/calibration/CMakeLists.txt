@@ -13,9 +13,11 @@ function(calibration_add_test name)
         GRANULAR_PROJECT_DIR="${CMAKE_CURRENT_LIST_DIR}/../../.."
         CALIBRATION_SCRIPTS="${CMAKE_CURRENT_LIST_DIR}/../../../demCore/calibration/scripts")
     add_dependencies(${name} demCoreCalibrate)
+    # one label per suite (gtest_discover_tests passes one value per
+    # property): "calibration", or the given one (smoke)
     set(label calibration)
     if(arg_LABEL)
-        set(label "calibration;${arg_LABEL}")
+        set(label ${arg_LABEL})
     endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -25,3 +27,12 @@ endfunction()
 calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
 calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)
 calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)
+
+# The smoke campaign needs the engine's program (inside demCore's build)
+if(TARGET demCore)
+    calibration_add_test(testSmokeCampaign SOURCES testSmokeCampaign.cpp
+                         LABEL smoke)
+    target_compile_definitions(testSmokeCampaign PRIVATE
+        DEMCORE_EXE="$<TARGET_FILE:demCore>")
+    add_dependencies(testSmokeCampaign demCore)
+endif()

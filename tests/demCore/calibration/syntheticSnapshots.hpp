@@ -78,11 +78,15 @@ inline void attrInt(hid_t loc, const char* name, std::int64_t v)
     H5Sclose(s);
 }
 
-// fixed-length string attribute (the reader must handle both kinds)
-inline void attrString(hid_t loc, const char* name, const std::string& v)
+// fixed-length string attribute, ASCII or UTF-8 (the reader must handle
+// fixed and variable length, both character sets; the engine writes
+// variable-length UTF-8)
+inline void attrString(hid_t loc, const char* name, const std::string& v,
+                       bool utf8 = false)
 {
     hid_t t = H5Tcopy(H5T_C_S1);
     H5Tset_size(t, v.size() + 1);
+    if (utf8) H5Tset_cset(t, H5T_CSET_UTF8);
     hid_t s = H5Screate(H5S_SCALAR);
     hid_t a = H5Acreate2(loc, name, t, s, H5P_DEFAULT, H5P_DEFAULT);
     H5Awrite(a, t, v.c_str());
@@ -127,7 +131,7 @@ inline void write(const Run& run, const std::string& path)
     {
         throw std::runtime_error("cannot create " + path);
     }
-    attrString(f, "layout", "demCore-snapshots");
+    attrString(f, "layout", "demCore-snapshots", true);
     attrInt(f, "layoutVersion", 1);
     attrString(f, "creator", "synthetic test");
     attrString(f, "creatorVersion", "test-0");
@@ -155,6 +159,7 @@ inline void write(const Run& run, const std::string& path)
     {
         hid_t t = H5Tcopy(H5T_C_S1);
         H5Tset_size(t, H5T_VARIABLE);
+        H5Tset_cset(t, H5T_CSET_UTF8);
         std::vector<const char*> names;
         for (const std::string& w : run.walls) names.push_back(w.c_str());
         const hsize_t nw = names.size();
