@@ -7,7 +7,6 @@
 #include "fitOutput.hpp"
 #include "rheologyFit.hpp"
 
-#include <cstdlib>
 
 #include <cmath>
 #include <filesystem>
@@ -50,18 +49,23 @@ void guarded(const char* command, F&& f)
     }
 }
 
-//- A run folder (holding snapshots.h5) or a snapshot file
-std::string snapshotPath(const std::string& arg)
+//- A file given directly, or the file `name` inside a given folder
+std::string fileOrInFolder
+(
+    const std::string& arg,
+    const char* name,
+    const char* hint
+)
 {
     const fs::path p(arg);
     if (fs::is_directory(p))
     {
-        const fs::path f = p/"snapshots.h5";
+        const fs::path f = p/name;
         if (!fs::exists(f))
         {
             throw std::runtime_error
             (
-                "run folder '" + arg + "' has no snapshots.h5"
+                "folder '" + arg + "' has no " + name + hint
             );
         }
         return f.string();
@@ -70,7 +74,7 @@ std::string snapshotPath(const std::string& arg)
     {
         throw std::runtime_error
         (
-            "'" + arg + "' is neither a run folder nor a snapshot file"
+            "'" + arg + "' is neither a folder nor a file"
         );
     }
     return p.string();
@@ -177,7 +181,8 @@ void addCg(CLI::App& app)
             }
             for (const std::string& run : o->runs)
             {
-                const std::string snap = snapshotPath(run);
+                const std::string snap =
+                    fileOrInFolder(run, "snapshots.h5", " (not a run folder)");
                 const SnapshotFile file(snap);
                 const CgResult res = coarseGrain(file, s);
                 const fs::path out = o->output.empty()
@@ -203,29 +208,6 @@ void addCg(CLI::App& app)
     });
 }
 
-//- A cg.h5 file or a run folder holding one
-std::string cgPath(const std::string& arg)
-{
-    const fs::path p(arg);
-    if (fs::is_directory(p))
-    {
-        const fs::path f = p/"cg.h5";
-        if (!fs::exists(f))
-        {
-            throw std::runtime_error
-            (
-                "folder '" + arg + "' has no cg.h5 (run demCore cg first)"
-            );
-        }
-        return f.string();
-    }
-    if (!fs::exists(p))
-    {
-        throw std::runtime_error("'" + arg + "' is neither a folder nor a file");
-    }
-    return p.string();
-}
-
 struct FitOptions
 {
     std::vector<std::string> inputs;
@@ -234,64 +216,6 @@ struct FitOptions
     bool noPlots = false;
     FitSettings s;
 };
-
-std::string fmt(double v, int prec = 4)
-{
-    std::ostringstream os;
-    os.precision(prec);
-    os << v;
-    return os.str();
-}
-
-void printReport(const FitReport& rep)
-{
-    const rh::Coefficients paper;
-    std::cout << "demCore fit: coefficients (value +- standard error, "
-                 "points, stage; paper appendix)\n";
-    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
-    {
-        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
-        const CoefficientEstimate& e = rep.estimates[k];
-        std::cout << "  " << key.key << " = "
-                  << fmt(rep.coefficients.*(key.member), 6);
-        if (e.fitted)
-        {
-            std::cout << " +- " << fmt(e.stdError, 3) << " (" << e.nPoints
-                      << " points, " << e.stage << ")";
-        }
-        else
-        {
-            std::cout << " (fixed)";
-        }
-        std::cout << "; paper " << paper.*(key.member) << "\n";
-    }
-    for (const StageResult& st : rep.stages)
-    {
-        std::cout << "  stage " << st.name << ": " << st.message << "\n";
-    }
-    for (const std::string& m : rep.messages)
-    {
-        std::cout << "  note: " << m << "\n";
-    }
-    for (std::size_t k = 0; k < rep.runs.size(); ++k)
-    {
-        const RunSummary& r = rep.runs[k];
-        std::cout << "  run " << k << " " << r.source << ": sigma "
-                  << r.surfaceTension << " N/m, Bo_g " << fmt(r.BoG, 3);
-        if (r.powerLaw.fitted)
-        {
-            std::cout << ", alpha - 1 = " << fmt(r.powerLaw.alphaMinus1, 3)
-                      << " +- " << fmt(r.powerLaw.seAlphaMinus1, 2);
-        }
-        if (r.band.widthFitted)
-        {
-            std::cout << ", W_top = " << fmt(r.band.Wtop, 3) << " m, beta = "
-                      << fmt(r.band.beta, 3) << " +- "
-                      << fmt(r.band.seBeta, 2);
-        }
-        std::cout << "\n";
-    }
-}
 
 void addFit(CLI::App& app)
 {
@@ -332,7 +256,10 @@ void addFit(CLI::App& app)
             std::vector<CgResult> runs;
             for (const std::string& in : o->inputs)
             {
-                runs.push_back(readCgH5(cgPath(in)));
+                runs.push_back(readCgH5(fileOrInFolder
+                (
+                    in, "cg.h5", " (run demCore cg first)"
+                )));
             }
             const FitReport rep = fitRheology(runs, o->s);
             fs::create_directories(o->outDir);
@@ -340,20 +267,15 @@ void addFit(CLI::App& app)
             writeCoefficientDictionary(rep, (dir/o->dictionary).string());
             writeFitH5(rep, runs, (dir/"fit.h5").string());
             writeFitCsv(rep, dir.string());
-            printReport(rep);
+            std::vector<std::string> names;
+            for (const std::string& in : o->inputs) names.push_back(in);
+            printFitSummary(std::cout, rep, names);
             std::cout << "demCore fit: wrote " << (dir/o->dictionary).string()
                       << ", fit.h5, coefficients.csv, points.csv, runs.csv, "
                          "shearBand.csv in " << dir.string() << "\n";
             if (!o->noPlots)
             {
-                const std::string cmd = "/usr/bin/python3 '"
-                    DEMCORE_CALIBRATION_SCRIPTS "/plotCalibration.py' '"
-                    + (dir/"fit.h5").string() + "' '" + dir.string() + "'";
-                if (std::system(cmd.c_str()) != 0)
-                {
-                    std::cerr << "demCore fit: warning: the plots failed ("
-                              << cmd << "); the fit results are written\n";
-                }
+                drawPlots((dir/"fit.h5").string(), dir.string());
             }
         });
     });

@@ -206,21 +206,6 @@ std::string runConfigText
 } // namespace
 
 
-double paperGlobalBondNumber(double sigma)
-{
-    // Eq. (Surf) and Eq. (Bol)
-    static const double s[] = {0, 0.01, 0.02, 0.04, 0.06, 0.10, 0.20, 0.30,
-                               0.40, 0.50};
-    static const double b[] = {0, 0.06, 0.12, 0.24, 0.36, 0.60, 1.28, 1.94,
-                               2.54, 3.46};
-    for (std::size_t k = 0; k < 10; ++k)
-    {
-        if (std::abs(sigma - s[k]) < 1e-9) return b[k];
-    }
-    return -1;
-}
-
-
 Campaign loadCampaign(const std::string& path, const std::string& outputOverride)
 {
     if (!fs::exists(path))
@@ -518,51 +503,12 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     writeFitCsv(rep, fitDir.string());
     if (!o.noPlots)
     {
-        const std::string cmd = "/usr/bin/python3 '" DEMCORE_CALIBRATION_SCRIPTS
-            "/plotCalibration.py' '" + (fitDir/"fit.h5").string() + "' '"
-            + fitDir.string() + "'";
-        if (std::system(cmd.c_str()) != 0)
-            std::cerr << "demCore calibrate: warning: plots failed (" << cmd
-                      << ")\n";
+        drawPlots((fitDir/"fit.h5").string(), fitDir.string());
     }
-
-    const rh::Coefficients paper;
-    std::cout << "\n  coefficients (value +- standard error [points, stage]; "
-                 "paper appendix):\n";
-    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
-    {
-        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
-        const CoefficientEstimate& e = rep.estimates[k];
-        std::cout << "    " << std::left << std::setw(9) << key.key
-                  << std::setw(12) << rep.coefficients.*(key.member);
-        if (e.fitted)
-            std::cout << " +- " << std::setw(10) << e.stdError << " ["
-                      << e.nPoints << ", " << e.stage << "]";
-        else
-            std::cout << " (fixed)";
-        std::cout << "  paper " << paper.*(key.member) << "\n";
-    }
-    for (const StageResult& s : rep.stages)
-        std::cout << "    stage " << s.name << ": " << s.message << "\n";
-    for (const std::string& m : rep.messages)
-        std::cout << "    note: " << m << "\n";
-    std::cout << "\n  run            sigma [N/m]   Bo_g      paper Bo_g   "
-                 "alpha-1\n";
-    for (std::size_t k = 0; k < rep.runs.size(); ++k)
-    {
-        const RunSummary& r = rep.runs[k];
-        const double pb = paperGlobalBondNumber(r.surfaceTension);
-        std::cout << "  " << std::left << std::setw(14) << c.runs[k].name
-                  << " " << std::setw(13) << r.surfaceTension << " "
-                  << std::setw(9) << std::setprecision(3) << r.BoG << " "
-                  << std::setw(12) << (pb >= 0 ? std::to_string(pb).substr(0, 4)
-                                               : std::string("-"))
-                  << " ";
-        if (r.powerLaw.fitted)
-            std::cout << r.powerLaw.alphaMinus1 << " +- "
-                      << r.powerLaw.seAlphaMinus1;
-        std::cout << std::setprecision(6) << "\n";
-    }
+    std::vector<std::string> names;
+    for (const CampaignRun& r : c.runs) names.push_back(r.name);
+    std::cout << "\n";
+    printFitSummary(std::cout, rep, names);
     const double wall = std::chrono::duration<double>(
         std::chrono::steady_clock::now() - t0).count();
     std::cout << "\ndemCore calibrate: done in " << std::setprecision(4) << wall

@@ -78,8 +78,5 @@ struct CalibrateOptions
 //- The whole campaign; returns 0 when every stage succeeded
 int calibrate(const Campaign& c, const CalibrateOptions& o);
 
-//- The paper's Eq. (Bol) Bo_g for a surface tension of Eq. (Surf), or -1
-double paperGlobalBondNumber(double surfaceTension);
-
 } // namespace calibration
 } // namespace demcore

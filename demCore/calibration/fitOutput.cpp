@@ -3,6 +3,9 @@
 #include "hdf5File.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -304,6 +307,94 @@ void writeFitCsv(const FitReport& rep, const std::string& folder)
                    << row.gammaDotMaxCg << "," << row.pHydrostatic << ","
                    << row.IMax << "," << row.etaStarMax << "\n";
     }
+}
+
+bool drawPlots(const std::string& fitH5, const std::string& folder)
+{
+    const std::string cmd = "/usr/bin/python3 '" DEMCORE_CALIBRATION_SCRIPTS
+        "/plotCalibration.py' '" + fitH5 + "' '" + folder + "'";
+    if (std::system(cmd.c_str()) != 0)
+    {
+        std::cerr << "demCore: warning: the plots failed (" << cmd
+                  << "); the fit results are written\n";
+        return false;
+    }
+    return true;
+}
+
+
+double paperGlobalBondNumber(double sigma)
+{
+    // Eq. (Surf) and Eq. (Bol)
+    static const double s[] = {0, 0.01, 0.02, 0.04, 0.06, 0.10, 0.20, 0.30,
+                               0.40, 0.50};
+    static const double b[] = {0, 0.06, 0.12, 0.24, 0.36, 0.60, 1.28, 1.94,
+                               2.54, 3.46};
+    for (std::size_t k = 0; k < 10; ++k)
+    {
+        if (std::abs(sigma - s[k]) < 1e-9) return b[k];
+    }
+    return -1;
+}
+
+
+void printFitSummary
+(
+    std::ostream& os,
+    const FitReport& rep,
+    const std::vector<std::string>& names
+)
+{
+    const rh::Coefficients paper;
+    const std::ios::fmtflags flags = os.flags();
+    const std::streamsize prec = os.precision();
+    os << std::setprecision(4)
+       << "  coefficients (value +- standard error [points, stage]; paper "
+          "appendix):\n";
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+        const CoefficientEstimate& e = rep.estimates[k];
+        os << "    " << std::left << std::setw(9) << key.key << std::setw(11)
+           << rep.coefficients.*(key.member);
+        if (e.fitted)
+            os << " +- " << std::setw(10) << e.stdError << " [" << e.nPoints
+               << ", " << e.stage << "]";
+        else
+            os << " (fixed)";
+        os << "  paper " << paper.*(key.member) << "\n";
+    }
+    for (const StageResult& s : rep.stages)
+        os << "    stage " << s.name << ": " << s.message << "\n";
+    for (const std::string& m : rep.messages)
+        os << "    note: " << m << "\n";
+    os << "\n  run            sigma [N/m]   Bo_g      paper Bo_g   "
+          "alpha-1 (power law)   W_top [m], beta of W(z)\n";
+    for (std::size_t k = 0; k < rep.runs.size(); ++k)
+    {
+        const RunSummary& r = rep.runs[k];
+        const double pb = paperGlobalBondNumber(r.surfaceTension);
+        std::ostringstream pbs;
+        if (pb >= 0) pbs << pb; else pbs << "-";
+        os << "  " << std::left << std::setw(14)
+           << (k < names.size() ? names[k] : std::to_string(k)) << " "
+           << std::setw(13) << r.surfaceTension << " " << std::setw(9)
+           << r.BoG << " " << std::setw(12) << pbs.str() << " ";
+        std::ostringstream pl;
+        if (r.powerLaw.fitted)
+            pl << r.powerLaw.alphaMinus1 << " +- " << r.powerLaw.seAlphaMinus1;
+        else
+            pl << "-";
+        os << std::setw(21) << pl.str() << " ";
+        if (r.band.widthFitted)
+            os << r.band.Wtop << ", " << r.band.beta << " +- "
+               << r.band.seBeta;
+        else
+            os << "-";
+        os << "\n";
+    }
+    os.flags(flags);
+    os.precision(prec);
 }
 
 } // namespace calibration

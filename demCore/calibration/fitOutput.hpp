@@ -7,6 +7,7 @@
 #include "coarseGraining.hpp"
 #include "rheologyFit.hpp"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,23 @@ void writeFitH5
 
 //- coefficients.csv, points.csv, runs.csv, shearBand.csv in folder
 void writeFitCsv(const FitReport& report, const std::string& folder);
+
+//- The PNG plots (scripts/plotCalibration.py with Debian's /usr/bin/python3);
+//  false (and a warning on stderr) when they could not be drawn
+bool drawPlots(const std::string& fitH5, const std::string& folder);
+
+//- The coefficients (value, standard error, points, stage, paper value),
+//  the stages' messages, the notes and one line per run: name, sigma, Bo_g,
+//  the paper's Bo_g (Eq. (Bol)) and alpha - 1 of the power law
+void printFitSummary
+(
+    std::ostream& os,
+    const FitReport& report,
+    const std::vector<std::string>& runNames
+);
+
+//- The paper's Eq. (Bol) Bo_g for a surface tension of Eq. (Surf), or -1
+double paperGlobalBondNumber(double surfaceTension);
 
 } // namespace calibration
 } // namespace demcore

@@ -450,6 +450,28 @@ std::size_t count(const std::vector<hsize_t>& shape)
 
 } // namespace
 
+template<class T>
+void H5File::writeNumeric
+(
+    const std::string& dataset,
+    const std::vector<T>& v,
+    const std::vector<hsize_t>& shape,
+    hid_t fileType,
+    hid_t memType
+)
+{
+    if (count(shape) != v.size())
+    {
+        fail("dataset '" + dataset + "': shape does not match the data");
+    }
+    H5Id d(makeDataset(id(), dataset, fileType, shape));
+    if (!d.valid() || H5Dwrite(d.get(), memType, H5S_ALL, H5S_ALL,
+                               H5P_DEFAULT, v.data()) < 0)
+    {
+        fail("cannot write dataset '" + dataset + "'");
+    }
+}
+
 void H5File::writeDouble
 (
     const std::string& dataset,
@@ -457,16 +479,7 @@ void H5File::writeDouble
     const std::vector<hsize_t>& shape
 )
 {
-    if (count(shape) != v.size())
-    {
-        fail("dataset '" + dataset + "': shape does not match the data");
-    }
-    H5Id d(makeDataset(id(), dataset, H5T_IEEE_F64LE, shape));
-    if (!d.valid() || H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                               H5P_DEFAULT, v.data()) < 0)
-    {
-        fail("cannot write dataset '" + dataset + "'");
-    }
+    writeNumeric(dataset, v, shape, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
 }
 
 void H5File::writeInt8
@@ -476,16 +489,7 @@ void H5File::writeInt8
     const std::vector<hsize_t>& shape
 )
 {
-    if (count(shape) != v.size())
-    {
-        fail("dataset '" + dataset + "': shape does not match the data");
-    }
-    H5Id d(makeDataset(id(), dataset, H5T_STD_I8LE, shape));
-    if (!d.valid() || H5Dwrite(d.get(), H5T_NATIVE_INT8, H5S_ALL, H5S_ALL,
-                               H5P_DEFAULT, v.data()) < 0)
-    {
-        fail("cannot write dataset '" + dataset + "'");
-    }
+    writeNumeric(dataset, v, shape, H5T_STD_I8LE, H5T_NATIVE_INT8);
 }
 
 void H5File::writeStrings

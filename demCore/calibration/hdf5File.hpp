@@ -138,6 +138,15 @@ public:
 private:
     template<class T>
     H5Array<T> readNumeric(const std::string& dataset, hid_t memType) const;
+    template<class T>
+    void writeNumeric
+    (
+        const std::string& dataset,
+        const std::vector<T>& v,
+        const std::vector<hsize_t>& shape,
+        hid_t fileType,
+        hid_t memType
+    );
     [[noreturn]] void fail(const std::string& what) const;
 };
 

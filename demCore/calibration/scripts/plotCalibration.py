@@ -24,6 +24,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def runLabel(f, k):
+    """run k: its source folder, Omega and Bo_g"""
+    a = f["runs/%04d" % k].attrs
+    name = os.path.basename(os.path.dirname(str(a["source"]))) or str(k)
+    return "%s (Omega %g, Bo_g %.2f)" % (name, a["rotationRate"],
+                                         a["globalBondNumber"])
+
+
 def stagePlot(f, stage, curve, xlabel, ylabel, out, logx=True):
     if "stages/" + stage not in f:
         return False
@@ -34,8 +42,7 @@ def stagePlot(f, stage, curve, xlabel, ylabel, out, logx=True):
         run = g["run"][()]
         for k in np.unique(run):
             m = run == k
-            bo = f["runs/%04d" % int(k)].attrs["globalBondNumber"]
-            ax.plot(x[m], y[m], ".", ms=4, label="Bo_g = %.2f" % bo)
+            ax.plot(x[m], y[m], ".", ms=4, label=runLabel(f, int(k)))
     c = f["curves/" + curve]
     cx, cy = c["x"][()], c["y"][()]
     if len(x):
@@ -77,7 +84,7 @@ def main(path, outdir):
             g = f["runs/" + name]
             m = (prun == k) & centre
             line, = ax.loglog(P["I"][()][m], P["etaStar"][()][m], ".", ms=4,
-                              label="Bo_g = %.2f" % g.attrs["globalBondNumber"])
+                              label=runLabel(f, k))
             if "powerLawCurve" in g and np.any(m):
                 cx, cy = g["powerLawCurve/x"][()], g["powerLawCurve/y"][()]
                 keep = (cx >= P["I"][()][m].min() / 2) & \
