@@ -16,10 +16,14 @@ function(demcore_add_test name)
     target_compile_definitions(${name} PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>"
         DEMCORE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    # OpenMP threads sleep instead of spinning at barriers: CTest runs
+    # suites side by side on two cores, where spinning threads starve
     if(arg_LABELS)
-        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+            PROPERTIES LABELS "${arg_LABELS}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
     else()
-        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+            PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
     endif()
 endfunction()
 

@@ -10,6 +10,7 @@ TangentialCundallStrack::TangentialCundallStrack(double stiffness, double dissip
 {
     if (!(kt_ >= 0.0) || !(gammat_ >= 0.0) || !(mu_ >= 0.0))
         throw SetupError("tangential contact: stiffness, dissipation and friction must be >= 0");
+    negInvKt_ = kt_ > 0.0 ? -1.0/kt_ : 0.0;
 }
 
 std::string TangentialCundallStrack::describe() const

@@ -14,6 +14,7 @@ WillettBridge::WillettBridge(double surfaceTension, double contactAngle, double 
         throw SetupError("liquid bridge: contact angle must be in [0, 90) degrees");
     if (!(volume_ > 0.0)) throw SetupError("liquid bridge: volume must be > 0");
     rupture_ = (1.0 + 0.5*theta_)*std::cbrt(volume_);
+    invVolume_ = 1.0/volume_;
     // The core owns f_c_max = 2 pi R sigma cos(theta): per unit radius here
     fmaxPerRadius_ = granular::rheology::maximumCapillaryForce(sigma_, theta_, 1.0);
 }

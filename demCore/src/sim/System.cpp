@@ -54,121 +54,172 @@ void System::rebuild()
     }
     const double range = std::max(law_.interactionRange(), wallLaw_.interactionRange()) + s_.skin;
     list_.build(p_, *domain_, range, s_.threads);
+    // records are indexed by the new list: start from zero (the kernel
+    // skips clearing records that are already clear)
+    pf_.assign(list_.pairs().size(), PairForce{});
+    wf_.assign(list_.wallPairs().size(), PairForce{});
     forceRebuild_ = false;
 }
 
 void System::computeForces()
 {
-    const auto& images = domain_->images();
-    auto& pairs = list_.pairs();
-    auto& wallPairs = list_.wallPairs();
+    pf_.resize(list_.pairs().size());
+    wf_.resize(list_.wallPairs().size());
+    const bool t = law_.hasTangential(), r = law_.hasRollingOrTorsion(), b = law_.adhesive();
+    if (b)
+    {
+        if (r) computeForcesAs<true, true, true>();
+        else if (t) computeForcesAs<true, false, true>();
+        else computeForcesAs<false, false, true>();
+    }
+    else
+    {
+        if (r) computeForcesAs<true, true, false>();
+        else if (t) computeForcesAs<true, false, false>();
+        else computeForcesAs<false, false, false>();
+    }
+}
+
+template<bool Tangential, bool RollTorsion, bool Bridge>
+void System::computeForcesAs()
+{
+    const Image* images = domain_->images().data();
+    NeighbourList::Pair* pairs = list_.pairs().data();
+    NeighbourList::WallPair* wallPairs = list_.wallPairs().data();
     const auto& walls = domain_->walls();
-    pf_.resize(pairs.size());
-    wf_.resize(wallPairs.size());
+    PairForce* pf = pf_.data();
+    PairForce* wf = wf_.data();
     const double dt = s_.dt;
     const double rangeP = law_.interactionRange();
     const double rangeW = wallLaw_.interactionRange();
-    const long np = long(pairs.size()), nw = long(wallPairs.size()), n = long(p_.size());
+    const long n = long(p_.size());
     const Vec3* x = p_.x.data();
     const Vec3* v = p_.v.data();
     const Vec3* w = p_.w.data();
     const double* R = p_.radius.data();
+    const std::int8_t* kind = p_.kind.data();
+    Vec3* force = p_.f.data();
+    Vec3* torque = p_.t.data();
+    const Vec3 g = s_.gravity;
 
     #pragma omp parallel num_threads(s_.threads)
     {
-        #pragma omp for schedule(static)
-        for (long k = 0; k < np; ++k)
-        {
-            NeighbourList::Pair& q = pairs[k];
-            const int i = q.i, j = q.j;
-            Vec3 xj = x[j], vj = v[j], wj = w[j];
-            if (q.image != 0)
-            {
-                const Image& m = images[q.image];
-                xj = m.apply(xj);
-                vj = m.rotate(vj);
-                wj = m.rotate(wj);
-            }
-            const Vec3 d = x[i] - xj;
-            const double sumR = R[i] + R[j];
-            const double reach = sumR + rangeP;
-            const double dist2 = norm2(d);
-            PairForce& out = pf_[k];
-            if (dist2 >= reach*reach)
-            {
-                q.h = ContactHistory{};
-                out = PairForce{};
-                continue;
-            }
-            ContactKinematics c;
-            const double dist = std::sqrt(dist2);
-            c.n = (1.0/dist)*d;
-            c.overlap = sumR - dist;
-            c.leverI = R[i] - 0.5*c.overlap;
-            c.leverJ = R[j] - 0.5*c.overlap;
-            c.vRel = v[i] - vj - cross(c.leverI*w[i] + c.leverJ*wj, c.n);
-            c.vn = dot(c.vRel, c.n);
-            c.vt = c.vRel - c.vn*c.n;
-            c.omegaRel = w[i] - wj;
-            c.rBridge = granular::rheology::effectiveRadius(R[i], R[j]);
-            c.rRoll = 0.5*c.rBridge;
-            c.dt = dt;
-            const ContactForce cf = law_.evaluate(c, q.h);
-            out.f = cf.force;
-            out.ti = cf.torqueI;
-            out.tj = cf.torqueJ;
-            out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
-        }
-
-        #pragma omp for schedule(static)
-        for (long k = 0; k < nw; ++k)
-        {
-            NeighbourList::WallPair& q = wallPairs[k];
-            const int i = q.i;
-            const Wall& wall = walls[q.wall];
-            ContactKinematics c;
-            const double dist = wall.distance(x[i], c.n);
-            PairForce& out = wf_[k];
-            if (dist - R[i] >= rangeW)
-            {
-                q.h = ContactHistory{};
-                out = PairForce{};
-                continue;
-            }
-            c.overlap = R[i] - dist;
-            c.leverI = R[i] - 0.5*c.overlap;
-            const Vec3 point = x[i] - c.leverI*c.n;
-            c.vRel = v[i] - c.leverI*cross(w[i], c.n) - wall.velocity(point);
-            c.vn = dot(c.vRel, c.n);
-            c.vt = c.vRel - c.vn*c.n;
-            c.omegaRel = w[i] - wall.angularVelocity(point);
-            c.rBridge = R[i];
-            c.rRoll = R[i];
-            c.dt = dt;
-            const ContactForce cf = wallLaw_.evaluate(c, q.h);
-            out.f = cf.force;
-            out.ti = cf.torqueI;
-            out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
-        }
-
-        const auto& jl = list_.secondPairs();
+        // pass 1: pairs by their first particle, walls; sums on i
         #pragma omp for schedule(static)
         for (long i = 0; i < n; ++i)
         {
-            if (p_.kind[i] != Free) { p_.f[i] = Vec3{}; p_.t[i] = Vec3{}; continue; }
-            Vec3 F = p_.mass[i]*s_.gravity, T;
-            for (std::size_t k = list_.firstBegin(i); k < list_.firstBegin(i + 1); ++k)
+            const bool freeI = kind[i] == Free;
+            Vec3 F = freeI ? p_.mass[i]*g : Vec3{}, T;
+            const Vec3 xi = x[i], vi = v[i], wi = w[i];
+            const double Ri = R[i];
+            const std::size_t kEnd = list_.firstBegin(std::size_t(i) + 1);
+            for (std::size_t k = list_.firstBegin(std::size_t(i)); k < kEnd; ++k)
             {
-                F += pf_[k].f;
-                T += pf_[k].ti;
+                NeighbourList::Pair& q = pairs[k];
+                const int j = q.j;
+                Vec3 xj = x[j], vj = v[j], wj = w[j];
+                if (q.image != 0)
+                {
+                    const Image& m = images[q.image];
+                    xj = m.apply(xj);
+                    vj = m.rotate(vj);
+                    wj = m.rotate(wj);
+                }
+                const Vec3 d = xi - xj;
+                const double sumR = Ri + R[j];
+                const double reach = sumR + rangeP;
+                const double dist2 = norm2(d);
+                PairForce& out = pf[k];
+                if (dist2 >= reach*reach)
+                {
+                    // out of reach: the contact (or bridge) is over
+                    if (out.flags) out = PairForce{};
+                    if (q.h.bridge || q.h.slide.x != 0.0 || q.h.slide.y != 0.0 || q.h.slide.z != 0.0
+                        || (RollTorsion && (norm2(q.h.roll) != 0.0 || q.h.twist != 0.0)))
+                        q.h = ContactHistory{};
+                    continue;
+                }
+                ContactKinematics c;
+                const double dist = std::sqrt(dist2);
+                c.n = (1.0/dist)*d;
+                c.overlap = sumR - dist;
+                c.leverI = Ri - 0.5*c.overlap;
+                c.leverJ = R[j] - 0.5*c.overlap;
+                c.vRel = vi - vj - cross(c.leverI*wi + c.leverJ*wj, c.n);
+                c.vn = dot(c.vRel, c.n);
+                c.vt = c.vRel - c.vn*c.n;
+                c.dt = dt;
+                if constexpr (Bridge)
+                {
+                    if (q.rBridge == 0.0) q.rBridge = granular::rheology::effectiveRadius(Ri, R[j]);
+                    c.rBridge = q.rBridge;
+                }
+                if constexpr (RollTorsion)
+                {
+                    c.omegaRel = wi - wj;
+                    c.rRoll = Ri*R[j]/sumR;
+                }
+                const ContactForce cf = law_.evaluateAs<Tangential, RollTorsion, Bridge>(c, q.h);
+                out.f = cf.force;
+                out.tj = cf.torqueJ;
+                out.image = q.image;
+                out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
+                F += cf.force;
+                T += cf.torqueI;
             }
-            for (std::size_t s = list_.secondBegin(i); s < list_.secondBegin(i + 1); ++s)
+            if (freeI)
+            {
+                const std::size_t wEnd = list_.wallBegin(std::size_t(i) + 1);
+                for (std::size_t k = list_.wallBegin(std::size_t(i)); k < wEnd; ++k)
+                {
+                    NeighbourList::WallPair& q = wallPairs[k];
+                    const Wall& wall = walls[q.wall];
+                    ContactKinematics c;
+                    const double dist = wall.distance(xi, c.n);
+                    PairForce& out = wf[k];
+                    if (dist - Ri >= rangeW)
+                    {
+                        q.h = ContactHistory{};
+                        out = PairForce{};
+                        continue;
+                    }
+                    c.overlap = Ri - dist;
+                    c.leverI = Ri - 0.5*c.overlap;
+                    const Vec3 point = xi - c.leverI*c.n;
+                    c.vRel = vi - c.leverI*cross(wi, c.n) - wall.velocity(point);
+                    c.vn = dot(c.vRel, c.n);
+                    c.vt = c.vRel - c.vn*c.n;
+                    c.omegaRel = wi - wall.angularVelocity(point);
+                    c.rBridge = Ri;
+                    c.rRoll = Ri;
+                    c.dt = dt;
+                    const ContactForce cf = wallLaw_.evaluate(c, q.h);
+                    out.f = cf.force;
+                    out.tj = Vec3{};
+                    out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
+                    F += cf.force;
+                    T += cf.torqueI;
+                }
+            }
+            force[i] = F;
+            torque[i] = T;
+        }
+
+        // pass 2: the records of the pairs where i is the second particle
+        const std::int32_t* jl = list_.secondPairs().data();
+        #pragma omp for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            if (kind[i] != Free) { force[i] = Vec3{}; torque[i] = Vec3{}; continue; }
+            Vec3 F = force[i], T = torque[i];
+            const std::size_t sEnd = list_.secondBegin(std::size_t(i) + 1);
+            for (std::size_t s = list_.secondBegin(std::size_t(i)); s < sEnd; ++s)
             {
                 const std::size_t k = std::size_t(jl[s]);
-                const PairForce& r = pf_[k];
-                if (pairs[k].image != 0)
+                const PairForce& r = pf[k];
+                if (r.image != 0)
                 {
-                    const Image& m = images[pairs[k].image];
+                    const Image& m = images[r.image];
                     F -= m.rotateBack(r.f);
                     T += m.rotateBack(r.tj);
                 }
@@ -178,13 +229,8 @@ void System::computeForces()
                     T += r.tj;
                 }
             }
-            for (std::size_t k = list_.wallBegin(i); k < list_.wallBegin(i + 1); ++k)
-            {
-                F += wf_[k].f;
-                T += wf_[k].ti;
-            }
-            p_.f[i] = F;
-            p_.t[i] = T;
+            force[i] = F;
+            torque[i] = T;
         }
     }
 }

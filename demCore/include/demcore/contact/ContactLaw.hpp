@@ -43,23 +43,45 @@ public:
     double interactionRange() const { return p_.bridge ? p_.bridge->ruptureDistance() : 0.0; }
     bool adhesive() const { return p_.bridge.has_value(); }
 
+    //- Which optional parts are present (selects the kernel instance)
+    bool hasTangential() const { return p_.tangential.has_value(); }
+    bool hasRollingOrTorsion() const { return p_.rolling || p_.torsion; }
+
     //- Evaluate the pipeline for one pair (updates its history)
     ContactForce evaluate(const ContactKinematics& c, ContactHistory& h) const
     {
+        if (p_.bridge)
+        {
+            if (hasRollingOrTorsion()) return evaluateAs<true, true, true>(c, h);
+            return p_.tangential ? evaluateAs<true, false, true>(c, h) : evaluateAs<false, false, true>(c, h);
+        }
+        if (hasRollingOrTorsion()) return evaluateAs<true, true, false>(c, h);
+        return p_.tangential ? evaluateAs<true, false, false>(c, h) : evaluateAs<false, false, false>(c, h);
+    }
+
+    //- The same with the optional parts fixed at compile time (the engine's
+    //  kernels; the flags must match the parts: see evaluate()).
+    //  c.rBridge is read only with Bridge, c.rRoll only with RollTorsion.
+    template<bool Tangential, bool RollTorsion, bool Bridge>
+    [[gnu::always_inline]] inline ContactForce evaluateAs(const ContactKinematics& c, ContactHistory& h) const
+    {
         ContactForce out;
         double fcap = 0.0;
-        if (p_.bridge && p_.bridge->update(h.bridge, c.overlap))
+        if constexpr (Bridge)
         {
-            fcap = p_.bridge->force(-c.overlap, c.rBridge);
-            out.bridge = true;
-            out.interacting = true;
+            if (p_.bridge->update(h.bridge, c.overlap))
+            {
+                fcap = p_.bridge->force(-c.overlap, c.rBridge);
+                out.bridge = true;
+                out.interacting = true;
+            }
         }
         if (c.overlap > 0.0)
         {
             out.interacting = true;
             const double fn = p_.normal.force(c);
             out.force = (fn - fcap)*c.n;
-            if (p_.tangential)
+            if constexpr (Tangential)
             {
                 const Vec3 ft = p_.tangential->force(c, fn, h.slide);
                 out.force += ft;
@@ -67,25 +89,27 @@ public:
                 out.torqueI = -c.leverI*nxft;
                 out.torqueJ = -c.leverJ*nxft;
             }
-            if (p_.rolling)
+            if constexpr (RollTorsion)
             {
-                const Vec3 m = p_.rolling->torque(c, fn, h.roll);
-                out.torqueI += m;
-                out.torqueJ -= m;
-            }
-            if (p_.torsion)
-            {
-                const Vec3 m = p_.torsion->torque(c, fn, h.twist);
-                out.torqueI += m;
-                out.torqueJ -= m;
+                if (p_.rolling)
+                {
+                    const Vec3 m = p_.rolling->torque(c, fn, h.roll);
+                    out.torqueI += m;
+                    out.torqueJ -= m;
+                }
+                if (p_.torsion)
+                {
+                    const Vec3 m = p_.torsion->torque(c, fn, h.twist);
+                    out.torqueI += m;
+                    out.torqueJ -= m;
+                }
             }
         }
         else
         {
-            h.slide = Vec3{};
-            h.roll = Vec3{};
-            h.twist = 0.0;
-            if (out.bridge) out.force = -fcap*c.n;
+            if constexpr (Tangential) h.slide = Vec3{};
+            if constexpr (RollTorsion) { h.roll = Vec3{}; h.twist = 0.0; }
+            if constexpr (Bridge) { if (out.bridge) out.force = -fcap*c.n; }
         }
         return out;
     }

@@ -24,14 +24,19 @@ public:
     double dissipation() const { return gammat_; }
     double friction() const { return mu_; }
 
-    //- Rotate a spring back into the tangent plane of n, keeping its length
+    //- Rotate a spring back into the tangent plane of n, keeping its length.
+    //  The length is restored exactly (one sqrt and one division) when the
+    //  projection shortened it by more than 1e-10 relative; below that
+    //  (a step's rotation of a contact is ~1e-6 rad) the plain projection's
+    //  loss, second order in the rotation, is left: at most 1e-10 per step.
     static void project(Vec3& spring, const Vec3& n)
     {
+        const double d = dot(spring, n);
+        if (d == 0.0) return;
         const double s2 = norm2(spring);
-        if (s2 == 0.0) return;
-        spring -= dot(spring, n)*n;
-        const double p2 = norm2(spring);
-        if (p2 > 0.0) spring *= std::sqrt(s2/p2);
+        spring -= d*n;
+        const double p2 = s2 - d*d; // |spring|^2 after the projection
+        if (d*d > 2e-10*s2 && p2 > 0.0) spring *= std::sqrt(s2/p2);
     }
 
     //- Update the spring and return f_t on i [N]
@@ -45,8 +50,7 @@ public:
         if (ft2 > fmax*fmax)
         {
             ft *= (ft2 > 0.0 ? fmax/std::sqrt(ft2) : 0.0);
-            if (kt_ > 0.0) spring = (-1.0/kt_)*(ft + gammat_*c.vt);
-            else spring = Vec3{};
+            spring = negInvKt_*(ft + gammat_*c.vt); // 0 when k_t = 0
         }
         return ft;
     }
@@ -55,6 +59,7 @@ public:
 
 private:
     double kt_, gammat_, mu_;
+    double negInvKt_; //!< -1/k_t (0 when k_t = 0)
 };
 
 } // namespace demcore

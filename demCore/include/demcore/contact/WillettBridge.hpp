@@ -41,7 +41,7 @@ public:
     {
         const double fmax = fmaxPerRadius_*radius;
         if (separation <= 0.0) return fmax;
-        const double S = separation*std::sqrt(radius/volume_);
+        const double S = separation*std::sqrt(radius*invVolume_);
         return fmax/(1.0 + 1.05*S + 2.5*S*S);
     }
 
@@ -50,6 +50,7 @@ public:
 private:
     double sigma_, theta_, volume_, rupture_;
     double fmaxPerRadius_; //!< 2 pi sigma cos(theta)
+    double invVolume_;     //!< 1/V_b
 };
 
 } // namespace demcore

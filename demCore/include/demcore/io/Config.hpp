@@ -71,7 +71,7 @@ struct Parameters
     double packingFraction = 0.6;
     double settleEnergyRatio = 1e-5;
     double settleMaxTime = 3.0;
-    double settleDissipation = 5e-3;
+    double settleDissipation = 2e-2;
 
     std::string sourceFile = "(defaults)"; //!< not a key: where it was read
 

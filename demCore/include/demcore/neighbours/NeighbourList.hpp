@@ -27,6 +27,7 @@ public:
         std::int32_t i, j;
         std::int32_t image;
         ContactHistory h;
+        double rBridge = 0.0; //!< cached 2 R_i R_j/(R_i + R_j) (0: not yet computed)
     };
     struct WallPair
     {

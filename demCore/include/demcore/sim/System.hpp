@@ -9,9 +9,11 @@
 //    faces, rotate the histories of wrapped particles, search]
 //   F, T <- contact forces + m g
 //   v += dt/2 F/m, w += dt/2 T/I
-// Pair forces are computed in parallel into one record per pair and then
-// gathered per particle in a fixed order: no data race, and the result is
-// the same bit for bit for any thread count.
+// Forces are computed in parallel over particles i: each thread evaluates the
+// pairs whose first particle is i (contiguous in the list), sums their force
+// and torque on i at once and keeps one record per pair; a second pass adds
+// the records to the second particles j, in a fixed order. No data race, and
+// the result is the same bit for bit for any thread count.
 #include "demcore/contact/ContactLaw.hpp"
 #include "demcore/geometry/Domain.hpp"
 #include "demcore/neighbours/NeighbourList.hpp"
@@ -38,8 +40,9 @@ public:
     //- Force record of one listed pair (in i's frame)
     struct PairForce
     {
-        Vec3 f, ti, tj;
-        std::int8_t flags = 0; //!< bit 0: interacting, bit 1: bridge
+        Vec3 f, tj;   //!< force on i, torque on j (i's torque is summed directly)
+        std::int32_t image = 0; //!< the pair's image (copied for the gather)
+        std::int8_t flags = 0;  //!< bit 0: interacting, bit 1: bridge
     };
 
     System(ParticleSet particles, std::shared_ptr<const Domain> domain,
@@ -83,6 +86,7 @@ public:
 
 private:
     void computeForces();
+    template<bool Tangential, bool RollTorsion, bool Bridge> void computeForcesAs();
     void rebuild();
 
     ParticleSet p_;
