@@ -2,6 +2,7 @@
 // Helpers shared by the demCore suites: small systems built in code.
 #include "demcore/geometry/PeriodicBox.hpp"
 #include "demcore/sim/System.hpp"
+#include <cmath>
 #include <memory>
 
 namespace demcore::test
@@ -14,6 +15,17 @@ inline ContactLaw makeLaw(double k, double gamma, double mu = 0.0, double kt = 0
     ContactLaw::Parts parts;
     parts.normal = NormalSpringDashpot(k, gamma);
     if (mu > 0.0) parts.tangential = TangentialCundallStrack(kt, gammat, mu);
+    return ContactLaw(parts);
+}
+
+//- The paper's normal and tangential parts with friction mu and a Willett
+//  bridge of surface tension sigma (theta = 20 deg, V_b = 75 nl)
+inline ContactLaw makeWetLaw(double mu, double sigma)
+{
+    ContactLaw::Parts parts;
+    parts.normal = NormalSpringDashpot(120.0, 0.5e-3);
+    parts.tangential = TangentialCundallStrack(120.0, 0.5e-3, mu);
+    parts.bridge = WillettBridge(sigma, 20.0*M_PI/180.0, 75e-12);
     return ContactLaw(parts);
 }
 

@@ -169,6 +169,19 @@ void addBenchCommand(CLI::App& app)
                              << o->steps << "," << w << "," << rate << "\n";
             }
         if (dry1 > 0 && dry2 > 0) std::cout << "bench: 2-thread speed-up (dry) " << dry2/dry1 << "\n";
+        {
+            // the paper's 30-degree cell at the bed's throughput: N = phi V / <V_p>
+            Parameters c;
+            const double a = c.minDiameter(), b = c.maxDiameter();
+            const double vMean = M_PI/6.0*(b*b*b*b - a*a*a*a)/(4.0*(b - a));
+            const double nCell = 0.6*0.5*c.wedgeAngle*M_PI/180.0*(c.outerRadius*c.outerRadius
+                                 - c.innerRadius*c.innerRadius)*c.fillHeight/vMean;
+            const double best = std::max(dry1, dry2);
+            if (best > 0)
+                std::cout << "bench: 30-degree cell estimate: about " << std::lround(nCell)
+                          << " particles at the bed's best dry rate " << best << " particle-steps/s: "
+                          << nCell/best/timeStepFor(c).dt << " s wall per simulated second\n";
+        }
         if (!o->lammpsDir.empty())
         {
             System sys = makeSystem(bed, p, false);

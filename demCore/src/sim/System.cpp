@@ -18,7 +18,7 @@ System::System(ParticleSet particles, std::shared_ptr<const Domain> domain,
 void System::initialise()
 {
     rebuild();
-    computeForces();
+    computeForces(false);
 }
 
 void System::rebuild()
@@ -61,28 +61,29 @@ void System::rebuild()
     forceRebuild_ = false;
 }
 
-void System::computeForces()
+void System::computeForces(bool kick)
 {
     pf_.resize(list_.pairs().size());
     wf_.resize(list_.wallPairs().size());
     const bool t = law_.hasTangential(), r = law_.hasRollingOrTorsion(), b = law_.adhesive();
     if (b)
     {
-        if (r) computeForcesAs<true, true, true>();
-        else if (t) computeForcesAs<true, false, true>();
-        else computeForcesAs<false, false, true>();
+        if (r) computeForcesAs<true, true, true>(kick);
+        else if (t) computeForcesAs<true, false, true>(kick);
+        else computeForcesAs<false, false, true>(kick);
     }
     else
     {
-        if (r) computeForcesAs<true, true, false>();
-        else if (t) computeForcesAs<true, false, false>();
-        else computeForcesAs<false, false, false>();
+        if (r) computeForcesAs<true, true, false>(kick);
+        else if (t) computeForcesAs<true, false, false>(kick);
+        else computeForcesAs<false, false, false>(kick);
     }
 }
 
 template<bool Tangential, bool RollTorsion, bool Bridge>
-void System::computeForcesAs()
+void System::computeForcesAs(bool kick)
 {
+    const double h = 0.5*s_.dt;
     const Image* images = domain_->images().data();
     NeighbourList::Pair* pairs = list_.pairs().data();
     NeighbourList::WallPair* wallPairs = list_.wallPairs().data();
@@ -231,6 +232,11 @@ void System::computeForcesAs()
             }
             force[i] = F;
             torque[i] = T;
+            if (kick)
+            {
+                p_.v[i] += (h*p_.invMass[i])*F;
+                p_.w[i] += (h*p_.invInertia[i])*T;
+            }
         }
     }
 }
@@ -241,7 +247,10 @@ void System::step()
     const long n = long(p_.size());
     const double Om = s_.rotationRate;
     const double c = std::cos(Om*dt), s = std::sin(Om*dt);
-    #pragma omp parallel for num_threads(s_.threads) schedule(static)
+    const bool listed = list_.covers(p_.size()) && !forceRebuild_;
+    double maxDisp2 = 0.0;
+    // first half-kick and drift, and the largest displacement since the build
+    #pragma omp parallel for num_threads(s_.threads) schedule(static) reduction(max:maxDisp2)
     for (long i = 0; i < n; ++i)
     {
         if (p_.kind[i] == Free)
@@ -257,17 +266,12 @@ void System::step()
             p_.v[i] = {-Om*p_.x[i].y, Om*p_.x[i].x, 0.0};
             p_.w[i] = {0.0, 0.0, Om};
         }
+        else continue;
+        if (listed) maxDisp2 = std::max(maxDisp2, norm2(p_.x[i] - list_.reference(std::size_t(i))));
     }
     const double half = 0.5*s_.skin;
-    if (forceRebuild_ || list_.maxDisplacement2(p_, s_.threads) > half*half) rebuild();
-    computeForces();
-    #pragma omp parallel for num_threads(s_.threads) schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        if (p_.kind[i] != Free) continue;
-        p_.v[i] += (h*p_.invMass[i])*p_.f[i];
-        p_.w[i] += (h*p_.invInertia[i])*p_.t[i];
-    }
+    if (!listed || maxDisp2 > half*half) rebuild();
+    computeForces(true); // with the second half-kick
     time_ += dt;
     ++step_;
 }

@@ -3,7 +3,7 @@
 // per particle in a fixed order; the neighbour list is built in order).
 #include "demcore/geometry/PeriodicBox.hpp"
 #include "demcore/geometry/SplitBottomWedge.hpp"
-#include "demcore/sim/System.hpp"
+#include "testSupport.hpp"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <memory>
@@ -31,14 +31,7 @@ ParticleSet wedgeBed(std::size_t n)
     return p;
 }
 
-ContactLaw wetLaw()
-{
-    ContactLaw::Parts parts;
-    parts.normal = NormalSpringDashpot(120.0, 0.5e-3);
-    parts.tangential = TangentialCundallStrack(120.0, 0.5e-3, 0.3);
-    parts.bridge = WillettBridge(0.2, 20.0*M_PI/180.0, 75e-12);
-    return ContactLaw(parts);
-}
+ContactLaw wetLaw() { return test::makeWetLaw(0.3, 0.2); }
 
 ParticleSet runWedge(int threads)
 {

@@ -4,7 +4,7 @@
 //  - a contact across a face gives the same force and torques (rotated) as
 //    the same pair placed inside the wedge.
 #include "demcore/geometry/SplitBottomWedge.hpp"
-#include "demcore/sim/System.hpp"
+#include "testSupport.hpp"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <memory>
@@ -15,14 +15,7 @@ namespace
 {
 const double alpha = 30.0*M_PI/180.0;
 
-ContactLaw frictionalLaw()
-{
-    ContactLaw::Parts parts;
-    parts.normal = NormalSpringDashpot(120.0, 0.5e-3);
-    parts.tangential = TangentialCundallStrack(120.0, 0.5e-3, 0.3);
-    parts.bridge = WillettBridge(0.1, 20.0*M_PI/180.0, 75e-12);
-    return ContactLaw(parts);
-}
+ContactLaw frictionalLaw() { return test::makeWetLaw(0.3, 0.1); }
 
 System makeWedgeSystem(ParticleSet p, double omega = 0.0)
 {

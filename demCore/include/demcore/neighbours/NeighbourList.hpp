@@ -43,6 +43,8 @@ public:
     //- Replace the lists (restart): histories taken over at the next build
     void restore(std::vector<Pair> pairs, std::vector<WallPair> wallPairs, std::size_t nParticles);
 
+    //- Position of particle i at the last build
+    const Vec3& reference(std::size_t i) const { return xRef_[i]; }
     //- Largest squared displacement of a particle since the last build
     double maxDisplacement2(const ParticleSet& p, int threads) const;
 

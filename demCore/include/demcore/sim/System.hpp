@@ -85,8 +85,10 @@ public:
     }
 
 private:
-    void computeForces();
-    template<bool Tangential, bool RollTorsion, bool Bridge> void computeForcesAs();
+    //- Forces and torques of the current state; kick: also the second
+    //  half-kick of velocity Verlet, fused into the per-particle pass
+    void computeForces(bool kick);
+    template<bool Tangential, bool RollTorsion, bool Bridge> void computeForcesAs(bool kick);
     void rebuild();
 
     ParticleSet p_;
