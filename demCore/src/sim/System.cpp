@@ -140,6 +140,18 @@ void System::computeForcesAs(bool kick)
                         q.h = ContactHistory{};
                     continue;
                 }
+                if constexpr (Bridge)
+                {
+                    // apart and without a bridge: nothing acts (a bridge
+                    // forms only on contact)
+                    if (q.h.bridge == 0 && dist2 > sumR*sumR)
+                    {
+                        if (out.flags) out = PairForce{};
+                        if (Tangential && (q.h.slide.x != 0.0 || q.h.slide.y != 0.0 || q.h.slide.z != 0.0))
+                            q.h = ContactHistory{};
+                        continue;
+                    }
+                }
                 ContactKinematics c;
                 const double dist = std::sqrt(dist2);
                 c.n = (1.0/dist)*d;
