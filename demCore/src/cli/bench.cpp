@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <sys/resource.h>
 
 namespace fs = std::filesystem;
 
@@ -77,12 +78,24 @@ ParticleSet cachedPacking(const Parameters& p, const std::string& path)
     return s;
 }
 
-double timeSteps(System& sys, long steps)
+double cpuSeconds()
+{
+    rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6*double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Wall seconds of the timed steps; cpu receives the process CPU seconds
+// (all threads): on a shared machine particle-steps per CPU second is the
+// per-core figure that survives other processes' load
+double timeSteps(System& sys, long steps, double& cpu)
 {
     sys.initialise();
     for (int k = 0; k < 100; ++k) sys.step(); // warm-up
+    const double c0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     for (long k = 0; k < steps; ++k) sys.step();
+    cpu = cpuSeconds() - c0;
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -157,16 +170,18 @@ void addBenchCommand(CLI::App& app)
                 q.threads = nt;
                 if (wet) { q.adhesion = "willett"; q.surfaceTension = o->sigma; }
                 System sys = makeSystem(bed, q, false);
-                const double w = timeSteps(sys, o->steps);
+                double cpu = 0.0;
+                const double w = timeSteps(sys, o->steps, cpu);
                 const double rate = double(bed.size())*double(o->steps)/w;
                 if (!wet && nt == 1) dry1 = rate;
                 if (!wet && nt == 2) dry2 = rate;
                 std::cout << "bench: " << (wet ? "wet" : "dry") << " threads " << nt << ": " << o->steps
                           << " steps in " << w << " s = " << rate << " particle-steps/s (contacts "
                           << sys.contacts() << ", bridges " << sys.bridges() << ", list builds "
-                          << sys.neighbours().builds() << ")\n";
+                          << sys.neighbours().builds() << "); CPU " << cpu << " s = "
+                          << double(bed.size())*double(o->steps)/cpu << " particle-steps per CPU second\n";
                 if (csv) csv << "demCore," << (wet ? "wet" : "dry") << "," << nt << "," << bed.size() << ","
-                             << o->steps << "," << w << "," << rate << "\n";
+                             << o->steps << "," << w << "," << rate << "," << cpu << "\n";
             }
         if (dry1 > 0 && dry2 > 0) std::cout << "bench: 2-thread speed-up (dry) " << dry2/dry1 << "\n";
         {
@@ -194,14 +209,16 @@ void addBenchCommand(CLI::App& app)
             c.threads = o->threads.back();
             ParticleSet cell = cachedPacking(c, o->cellCache);
             System sys = makeSystem(cell, c, false);
-            const double w = timeSteps(sys, o->cellSteps);
+            double cpu = 0.0;
+            const double w = timeSteps(sys, o->cellSteps, cpu);
             const double perSecond = w/double(o->cellSteps)/sys.settings().dt;
             std::cout << "bench: 30-degree cell: " << cell.size() << " particles (" << cell.countKind(Free)
                       << " free), dt = " << sys.settings().dt << " s, threads " << c.threads << ": "
                       << perSecond << " s wall per simulated second (" << perSecond*200.0/3600.0
-                      << " h for the paper's 200 s)\n";
+                      << " h for the paper's 200 s); CPU " << cpu/double(o->cellSteps)/sys.settings().dt
+                      << " CPU s per simulated second\n";
             if (csv) csv << "cell," << "dry," << c.threads << "," << cell.size() << "," << o->cellSteps << ","
-                         << w << "," << double(cell.size())*double(o->cellSteps)/w << "\n";
+                         << w << "," << double(cell.size())*double(o->cellSteps)/w << "," << cpu << "\n";
         }
     });
 }
