@@ -1,0 +1,1 @@
+demcore_add_test(testDemCorePreparation SOURCES testPreparation.cpp)
