@@ -6,10 +6,15 @@
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
 #include "rheologyFit.hpp"
+#include "shearBandFit.hpp"
 
 
+#include <algorithm>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -347,6 +352,225 @@ void addCalibrate(CLI::App& app)
     });
 }
 
+// ---------------------------------------------------------------------------
+// bandfit: the erf fit of the shear band per height (Sec. 6.1) on a
+// coarse-grained DEM run (cg.h5) or on a continuum table (CSV with the
+// columns r, z, omega, as OpenFOAM's shearBandProfile writes), so the same
+// fit runs on both.
+// ---------------------------------------------------------------------------
+
+struct BandfitOptions
+{
+    std::string input;
+    std::string output = "bandfit.csv";
+    std::vector<double> exclR, exclZ;
+    double fillHeight = calibration::notSet;
+};
+
+//- The heights of a CSV table (columns r, z, omega): per z the (r, omega)
+//  points inside the analysis region, an erf fit each, then W(z)
+ShearBandAnalysis analyseProfileTable
+(
+    const std::string& path,
+    const BandfitOptions& o
+)
+{
+    std::ifstream is(path);
+    if (!is)
+    {
+        throw std::runtime_error("cannot open table '" + path + "'");
+    }
+    std::string header;
+    std::getline(is, header);
+    std::vector<std::string> names;
+    {
+        std::stringstream ss(header);
+        std::string name;
+        while (std::getline(ss, name, ',')) names.push_back(name);
+    }
+    auto column = [&](const char* name)
+    {
+        for (std::size_t i = 0; i < names.size(); ++i)
+        {
+            if (names[i] == name) return i;
+        }
+        throw std::runtime_error
+        (
+            "table '" + path + "': no column '" + name + "' in the header '"
+          + header + "' (need r, z, omega)"
+        );
+    };
+    const std::size_t ir = column("r"), iz = column("z"), iw = column("omega");
+
+    // points grouped by height (z rounded to 1e-9 m)
+    std::map<long long, std::vector<std::pair<double, double>>> heights;
+    std::string line;
+    std::size_t lineNo = 1;
+    while (std::getline(is, line))
+    {
+        ++lineNo;
+        if (line.empty()) continue;
+        std::vector<double> v;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+        if (v.size() != names.size())
+        {
+            throw std::runtime_error
+            (
+                "table '" + path + "' line " + std::to_string(lineNo) + ": "
+              + std::to_string(v.size()) + " values, the header has "
+              + std::to_string(names.size())
+            );
+        }
+        const double r = v[ir], z = v[iz];
+        const bool inR = o.exclR.empty() || (r >= o.exclR[0] && r <= o.exclR[1]);
+        const bool inZ = o.exclZ.empty() || (z >= o.exclZ[0] && z <= o.exclZ[1]);
+        if (inR && inZ)
+        {
+            heights[std::llround(z*1e9)].emplace_back(r, v[iw]);
+        }
+    }
+
+    ShearBandAnalysis out;
+    out.fillHeight = std::isnan(o.fillHeight) ? 0 : o.fillHeight;
+    std::size_t failed = 0;
+    for (auto& h : heights)
+    {
+        std::sort(h.second.begin(), h.second.end());
+        std::vector<double> r, w;
+        for (const auto& p : h.second)
+        {
+            r.push_back(p.first);
+            w.push_back(p.second);
+        }
+        const ErfProfileFit f = fitErfProfile(r, w);
+        if (!f.ok)
+        {
+            ++failed;
+            continue;
+        }
+        ShearBandRow row;
+        row.z = 1e-9*static_cast<double>(h.first);
+        row.A = f.A; row.B = f.B; row.Rc = f.Rc; row.W = f.W;
+        row.seA = f.seA; row.seB = f.seB; row.seRc = f.seRc; row.seW = f.seW;
+        row.nPoints = f.nPoints;
+        out.rows.push_back(row);
+    }
+    std::ostringstream msg;
+    if (failed > 0)
+    {
+        msg << failed << " height(s) without an erf fit; ";
+    }
+    if (out.fillHeight > 0)
+    {
+        fitWidthLaw(out, msg);
+    }
+    else
+    {
+        msg << "W(z) not fitted: give --fill-height; ";
+    }
+    out.message = msg.str();
+    return out;
+}
+
+//- The rows as CSV, and the width law in <stem>_width.csv beside it
+void writeBandfit(const ShearBandAnalysis& a, const std::string& path)
+{
+    std::ofstream os(path);
+    if (!os)
+    {
+        throw std::runtime_error("cannot write '" + path + "'");
+    }
+    os.precision(10);
+    os << "z,A,B,Rc,W,seA,seB,seRc,seW,nPoints\n";
+    for (const ShearBandRow& r : a.rows)
+    {
+        os << r.z << ',' << r.A << ',' << r.B << ',' << r.Rc << ',' << r.W
+           << ',' << r.seA << ',' << r.seB << ',' << r.seRc << ',' << r.seW
+           << ',' << r.nPoints << '\n';
+    }
+    const fs::path p(path);
+    const fs::path widthPath = p.parent_path()/(p.stem().string() + "_width.csv");
+    std::ofstream ws(widthPath.string());
+    ws.precision(10);
+    ws << "fillHeight,Wtop,seWtop,beta,seBeta,nPoints,fitted\n"
+       << a.fillHeight << ',' << a.Wtop << ',' << a.seWtop << ',' << a.beta
+       << ',' << a.seBeta << ',' << a.nWidthPoints << ','
+       << (a.widthFitted ? 1 : 0) << '\n';
+}
+
+void addBandfit(CLI::App& app)
+{
+    auto o = std::make_shared<BandfitOptions>();
+    CLI::App* bf = app.add_subcommand
+    (
+        "bandfit",
+        "erf fit omega(r) = A + B erf((r - R_c)/W) per height (Eq. (fit)) and "
+        "W(z) = W_top [1 - (1 - z/H)^2]^beta (Eq. (width2)) on a cg.h5 (or "
+        "run folder) or on a CSV table with columns r, z, omega"
+    );
+    bf->add_option("input", o->input, "cg.h5, run folder, or table .csv")
+        ->required();
+    bf->add_option("-o,--output", o->output,
+                   "rows CSV (and <stem>_width.csv beside it)");
+    bf->add_option("--exclude-r", o->exclR,
+                   "analysis r range [m] (table default: all; cg: its own)")
+        ->expected(2);
+    bf->add_option("--exclude-z", o->exclZ,
+                   "analysis z range [m] (table default: all; cg: its own)")
+        ->expected(2);
+    bf->add_option("--fill-height", o->fillHeight,
+                   "fill height H [m] of the W(z) law (a table needs it)");
+    bf->callback([o]()
+    {
+        guarded("bandfit", [&]()
+        {
+            ShearBandAnalysis a;
+            if (fs::path(o->input).extension() == ".csv")
+            {
+                a = analyseProfileTable(o->input, *o);
+            }
+            else
+            {
+                CgResult cg = readCgH5(fileOrInFolder
+                (
+                    o->input, "cg.h5", " (run demCore cg first)"
+                ));
+                if (!std::isnan(o->fillHeight)) cg.fillHeight = o->fillHeight;
+                if (!o->exclR.empty())
+                {
+                    cg.settings.excludeRBelow = o->exclR[0];
+                    cg.settings.excludeRAbove = o->exclR[1];
+                }
+                if (!o->exclZ.empty())
+                {
+                    cg.settings.excludeZBelow = o->exclZ[0];
+                    cg.settings.excludeZAbove = o->exclZ[1];
+                }
+                a = analyseShearBand(cg, granular::rheology::Coefficients());
+            }
+            writeBandfit(a, o->output);
+            std::cout << "demCore bandfit: " << a.rows.size()
+                      << " heights fitted";
+            if (a.widthFitted)
+            {
+                std::cout << "; W_top = " << a.Wtop << " +- " << a.seWtop
+                          << " m, beta = " << a.beta << " +- " << a.seBeta;
+            }
+            std::cout << "; wrote " << o->output << "\n";
+            if (!a.message.empty())
+            {
+                std::cout << "demCore bandfit: " << a.message << "\n";
+            }
+            if (a.rows.empty())
+            {
+                throw std::runtime_error("no height could be fitted");
+            }
+        });
+    });
+}
+
 } // namespace
 
 
@@ -355,6 +579,7 @@ void addCalibrationCommands(CLI::App& app)
     addCg(app);
     addFit(app);
     addCalibrate(app);
+    addBandfit(app);
 }
 
 } // namespace demcore

@@ -8,7 +8,7 @@
 namespace demcore
 {
 
-//- Add the subcommands "cg", "fit" and "calibrate" to app
+//- Add the subcommands "cg", "fit", "calibrate" and "bandfit" to app
 void addCalibrationCommands(CLI::App& app);
 
 } // namespace demcore

@@ -49,6 +49,118 @@ double fillHeightOf(const CgResult& cg)
     return cg.z.back();
 }
 
+ErfProfileFit fitErfProfile
+(
+    const std::vector<double>& rr,
+    const std::vector<double>& yy
+)
+{
+    ErfProfileFit out;
+    if (rr.size() < 6 || yy.size() != rr.size())
+    {
+        return out;
+    }
+    const double span = rr.back() - rr.front();
+    // start: R_c at the 0.5 crossing, W from the 0.25 and 0.75 crossings
+    // (erf(x) = -+1/2 at x = -+0.4769, so they lie 0.9539 W apart)
+    auto crossing = [&](double level, double fallback)
+    {
+        for (std::size_t k = 1; k < rr.size(); ++k)
+        {
+            if ((yy[k - 1] - level)*(yy[k] - level) <= 0 && yy[k] != yy[k - 1])
+            {
+                return rr[k - 1] + (level - yy[k - 1])*(rr[k] - rr[k - 1])
+                      /(yy[k] - yy[k - 1]);
+            }
+        }
+        return fallback;
+    };
+    const double rc0 = crossing(0.5, 0.5*(rr.front() + rr.back()));
+    double w0 = (crossing(0.75, rr.back()) - crossing(0.25, rr.front()))/0.9539;
+    if (!(w0 > 0 && w0 < span))
+    {
+        w0 = 0.2*span;
+    }
+    LmProblem pb;
+    pb.nPoints = rr.size();
+    pb.residuals = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res)
+    {
+        for (std::size_t k = 0; k < rr.size(); ++k)
+        {
+            res(static_cast<Eigen::Index>(k)) = yy[k]
+              - rh::shearBandProfile(rr[k], p(0), p(1), p(2), p(3));
+        }
+    };
+    pb.lower = Eigen::Vector4d(-1, 0, rr.front() - span, 1e-5);
+    pb.upper = Eigen::Vector4d(2, 2, rr.back() + span, 10*span);
+    const LmResult f = levenbergMarquardt
+    (
+        pb, Eigen::Vector4d(0.5, 0.5, rc0, w0)
+    );
+    const bool inside = f.params(2) >= rr.front()
+                     && f.params(2) <= rr.back()
+                     && f.params(3) < span;
+    if (!f.covarianceOk || !inside)
+    {
+        return out;
+    }
+    out.ok = true;
+    out.A = f.params(0);
+    out.B = f.params(1);
+    out.Rc = f.params(2);
+    out.W = f.params(3);
+    out.seA = f.standardErrors(0);
+    out.seB = f.standardErrors(1);
+    out.seRc = f.standardErrors(2);
+    out.seW = f.standardErrors(3);
+    out.nPoints = rr.size();
+    return out;
+}
+
+
+void fitWidthLaw(ShearBandAnalysis& out, std::ostream& msg)
+{
+    // W(z) = W_top [1 - (1 - z/H)^2]^beta
+    out.nWidthPoints = out.rows.size();
+    if (out.rows.size() >= 4 && out.fillHeight > 0)
+    {
+        const double H = out.fillHeight;
+        LmProblem pb;
+        pb.nPoints = out.rows.size();
+        pb.residuals = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res)
+        {
+            for (std::size_t k = 0; k < out.rows.size(); ++k)
+            {
+                res(static_cast<Eigen::Index>(k)) = out.rows[k].W
+                  - rh::shearBandWidth(out.rows[k].z, p(0), H, p(1));
+            }
+        };
+        pb.lower = Eigen::Vector2d(1e-6, 0.01);
+        pb.upper = Eigen::Vector2d(10, 5);
+        double wmax = 0;
+        for (const ShearBandRow& r : out.rows) wmax = std::max(wmax, r.W);
+        const LmResult f = levenbergMarquardt(pb, Eigen::Vector2d(wmax, 0.6));
+        if (f.covarianceOk)
+        {
+            out.widthFitted = true;
+            out.Wtop = f.params(0);
+            out.beta = f.params(1);
+            out.seWtop = f.standardErrors(0);
+            out.seBeta = f.standardErrors(1);
+        }
+        else
+        {
+            msg << "W(z) fit undetermined: " << f.message << "; ";
+        }
+    }
+    else
+    {
+        msg << "W(z) not fitted: " << out.rows.size()
+            << " heights with an erf fit (need 4); ";
+    }
+}
+
+
 ShearBandAnalysis analyseShearBand
 (
     const CgResult& cg,
@@ -122,53 +234,23 @@ ShearBandAnalysis analyseShearBand
             ++failed;
             continue;
         }
-        const double span = rr.back() - rr.front();
-        // start: the 0.5 crossing
-        double rc0 = 0.5*(rr.front() + rr.back());
-        for (std::size_t k = 1; k < rr.size(); ++k)
-        {
-            if ((yy[k - 1] - 0.5)*(yy[k] - 0.5) <= 0 && yy[k] != yy[k - 1])
-            {
-                rc0 = rr[k - 1] + (0.5 - yy[k - 1])*(rr[k] - rr[k - 1])
-                     /(yy[k] - yy[k - 1]);
-                break;
-            }
-        }
-        LmProblem pb;
-        pb.nPoints = rr.size();
-        pb.residuals = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res)
-        {
-            for (std::size_t k = 0; k < rr.size(); ++k)
-            {
-                res(static_cast<Eigen::Index>(k)) = yy[k]
-                  - rh::shearBandProfile(rr[k], p(0), p(1), p(2), p(3));
-            }
-        };
-        pb.lower = Eigen::Vector4d(-1, 0, rr.front() - span, 1e-5);
-        pb.upper = Eigen::Vector4d(2, 2, rr.back() + span, 10*span);
-        const LmResult f = levenbergMarquardt
-        (
-            pb, Eigen::Vector4d(0.5, 0.5, rc0, 0.2*span)
-        );
-        const bool inside = f.params(2) >= rr.front()
-                         && f.params(2) <= rr.back()
-                         && f.params(3) < span;
-        if (!f.covarianceOk || !inside)
+        const ErfProfileFit f = fitErfProfile(rr, yy);
+        if (!f.ok)
         {
             ++failed;
             continue;
         }
         ShearBandRow row;
         row.z = z;
-        row.A = f.params(0);
-        row.B = f.params(1);
-        row.Rc = f.params(2);
-        row.W = f.params(3);
-        row.seA = f.standardErrors(0);
-        row.seB = f.standardErrors(1);
-        row.seRc = f.standardErrors(2);
-        row.seW = f.standardErrors(3);
-        row.nPoints = rr.size();
+        row.A = f.A;
+        row.B = f.B;
+        row.Rc = f.Rc;
+        row.W = f.W;
+        row.seA = f.seA;
+        row.seB = f.seB;
+        row.seRc = f.seRc;
+        row.seW = f.seW;
+        row.nPoints = f.nPoints;
         row.gammaDotMaxCg = gdMax;
         const rh::ShearRate gm =
             rh::shearBandMaximumShearRate(row.Rc, row.W, cg.rotationRate);
@@ -191,44 +273,7 @@ ShearBandAnalysis analyseShearBand
             << "band inside the analysis region, or undetermined); ";
     }
 
-    // W(z) = W_top [1 - (1 - z/H)^2]^beta
-    out.nWidthPoints = out.rows.size();
-    if (out.rows.size() >= 4 && out.fillHeight > 0)
-    {
-        const double H = out.fillHeight;
-        LmProblem pb;
-        pb.nPoints = out.rows.size();
-        pb.residuals = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res)
-        {
-            for (std::size_t k = 0; k < out.rows.size(); ++k)
-            {
-                res(static_cast<Eigen::Index>(k)) = out.rows[k].W
-                  - rh::shearBandWidth(out.rows[k].z, p(0), H, p(1));
-            }
-        };
-        pb.lower = Eigen::Vector2d(1e-6, 0.01);
-        pb.upper = Eigen::Vector2d(10, 5);
-        double wmax = 0;
-        for (const ShearBandRow& r : out.rows) wmax = std::max(wmax, r.W);
-        const LmResult f = levenbergMarquardt(pb, Eigen::Vector2d(wmax, 0.6));
-        if (f.covarianceOk)
-        {
-            out.widthFitted = true;
-            out.Wtop = f.params(0);
-            out.beta = f.params(1);
-            out.seWtop = f.standardErrors(0);
-            out.seBeta = f.standardErrors(1);
-        }
-        else
-        {
-            msg << "W(z) fit undetermined: " << f.message << "; ";
-        }
-    }
-    else
-    {
-        msg << "W(z) not fitted: " << out.rows.size()
-            << " heights with an erf fit (need 4); ";
-    }
+    fitWidthLaw(out, msg);
     out.message = msg.str();
     return out;
 }

@@ -19,6 +19,7 @@
 
 #include "coarseGraining.hpp"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,29 @@ struct ShearBandAnalysis
     std::size_t nWidthPoints = 0;
     std::string message;             //!< what could not be done, and why
 };
+
+//- One erf fit omega(r) = A + B erf((r - R_c)/W), Eq. (fit), of one height
+struct ErfProfileFit
+{
+    bool ok = false;
+    double A = 0, B = 0, Rc = 0, W = 0;
+    double seA = 0, seB = 0, seRc = 0, seW = 0;
+    std::size_t nPoints = 0;
+};
+
+//- Fit of the points (r sorted ascending, at least 6); ok only when the
+//  covariance is determined and the band lies inside the points (R_c
+//  between the first and last r, W below their span)
+ErfProfileFit fitErfProfile
+(
+    const std::vector<double>& r,
+    const std::vector<double>& omega
+);
+
+//- W(z) = W_top [1 - (1 - z/H)^2]^beta, Eq. (width2), fitted to the rows'
+//  widths (at least 4); fills widthFitted, Wtop, beta, their errors and
+//  nWidthPoints of out, and appends what failed to msg
+void fitWidthLaw(ShearBandAnalysis& out, std::ostream& msg);
 
 //- The analysis with the given coefficients for eta*_max
 ShearBandAnalysis analyseShearBand

@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace demcore::calibration;
 namespace rh = granular::rheology;
@@ -187,4 +188,76 @@ TEST(Commands, CgThenFitWriteEveryOutput)
     EXPECT_NE(rc, 0);
     EXPECT_NE(out.find("kernel = 'box' is not known"), std::string::npos)
         << out;
+}
+
+
+// bandfit on a continuum-style table (columns r, z, omega): bands made with
+// the paper's Eq. (fit) and Eq. (width2) by hand,
+//     R_c(z) = 0.08 - 0.2 z,  W(z) = 8 mm [1 - (1 - z/H)^2]^0.6,  H = 40 mm,
+// are recovered exactly (no noise), and a table without an omega column is
+// refused with the column named.
+TEST(Commands, BandfitRecoversKnownErfBandsFromATable)
+{
+    const double H = 0.04, Wtop = 0.008, beta = 0.6;
+    auto Rc = [](double z) { return 0.08 - 0.2*z; };
+    auto W = [&](double z)
+    {
+        return Wtop*std::pow(1.0 - (1.0 - z/H)*(1.0 - z/H), beta);
+    };
+    {
+        std::ofstream os("bandTable.csv");
+        os.precision(17);
+        os << "r,z,u_phi,omega,p\n";
+        for (double z = 0.006; z < 0.039; z += 0.004)
+        {
+            for (double r = 0.02; r <= 0.1; r += 0.001)
+            {
+                const double w = 0.5 + 0.5*std::erf((r - Rc(z))/W(z));
+                os << r << ',' << z << ',' << 0.0 << ',' << w << ",1\n";
+            }
+        }
+    }
+    int rc = 0;
+    const std::string exe = DEMCORE_CALIBRATE_EXE;
+    std::string out = shell(exe + " bandfit bandTable.csv --fill-height 0.04"
+                            " -o bandOut.csv 2>&1", rc);
+    ASSERT_EQ(rc, 0) << out;
+    std::ifstream is("bandOut.csv");
+    std::string line;
+    std::getline(is, line);
+    EXPECT_EQ(line, "z,A,B,Rc,W,seA,seB,seRc,seW,nPoints");
+    int rows = 0;
+    while (std::getline(is, line))
+    {
+        std::stringstream ss(line);
+        std::string c;
+        std::vector<double> v;
+        while (std::getline(ss, c, ',')) v.push_back(std::stod(c));
+        ASSERT_EQ(v.size(), 10u) << line;
+        EXPECT_NEAR(v[1], 0.5, 1e-6) << line;
+        EXPECT_NEAR(v[2], 0.5, 1e-6) << line;
+        EXPECT_NEAR(v[3], Rc(v[0]), 1e-7) << line;
+        EXPECT_NEAR(v[4], W(v[0]), 1e-7) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 9);
+    std::ifstream ws("bandOut_width.csv");
+    std::getline(ws, line);
+    std::getline(ws, line);
+    std::stringstream ss(line);
+    std::string c;
+    std::vector<double> v;
+    while (std::getline(ss, c, ',')) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 7u) << line;
+    EXPECT_NEAR(v[1], Wtop, 1e-7);
+    EXPECT_NEAR(v[3], beta, 1e-4);
+    EXPECT_EQ(v[6], 1.0);
+
+    {
+        std::ofstream os("badTable.csv");
+        os << "r,z,u_phi\n0.05,0.01,0\n";
+    }
+    out = shell(exe + " bandfit badTable.csv -o x.csv 2>&1", rc);
+    EXPECT_NE(rc, 0);
+    EXPECT_NE(out.find("no column 'omega'"), std::string::npos) << out;
 }
