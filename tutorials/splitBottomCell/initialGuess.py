@@ -3,7 +3,8 @@
 
 Writes the internal field of 0/U as u_phi = 2 pi r Omega omega(r, z) with
 omega = 1/2 + 1/2 erf((r - R_c(z)) / W(z)) (Eq. (fit) of the paper), where
-    R_c(z) = R_s - (R_s - R_c,top) (z / H)         (linear drift inward)
+    R_c(z) = R_s - (R_s - R_c,top) (z / H)         (linear drift inward;
+                                                    z, H from the bottom)
     R_c,top = R_s (1 - (H / R_s)^2.5)              (Fenistein & van Hecke's
                                                     scaling of the surface
                                                     position)
@@ -36,14 +37,16 @@ def geometry(case):
 
 def main(case):
     g = geometry(case)
-    Rs, H, Omega = g["Rs"], g["H"], g["Omega"]
+    Rs, Omega = g["Rs"], g["Omega"]
+    zb = g.get("zBottom", 0.0)
+    H = g["H"] - zb
     RcTop = Rs*(1.0 - (H/Rs)**2.5)
     Wtop = 0.25*H
     C = foamFields.read_internal_field(os.path.join(case, "0", "C"))
     rows = []
     for x, y, z in C:
         r = math.hypot(x, y)
-        zeta = min(max(z/H, 0.0), 1.0)
+        zeta = min(max((z - zb)/H, 0.0), 1.0)
         Rc = Rs - (Rs - RcTop)*zeta
         W = max(Wtop*(1.0 - (1.0 - zeta)**2)**0.6, 1e-3)
         omega = 0.5 + 0.5*math.erf((r - Rc)/W)

@@ -1,0 +1,269 @@
+#!/usr/bin/python3
+"""DEM against continuum in the split-bottom cell.
+
+For each coarse-grained DEM run (cg.h5 of `demCore cg`), this script
+  1. builds the continuum cell of that run: the DEM's rough walls are a layer
+     of fixed particles wallLayerThickness mean diameters thick, so the
+     continuum's no-slip walls stand that far inside the DEM's backing walls
+     (R_i + t d, R_o - t d, bottom at z = t d); R_s, H, Omega as in the DEM;
+     the bulk solid fraction is the DEM's mean over its analysis region;
+  2. runs tutorials/splitBottomCell (granularFoam + generalizedMuI) with the
+     given coefficient dictionary and the run's surface tension, to a steady
+     state, timed;
+  3. fits omega(r) = A + B erf((r - R_c)/W) per height on both (`demCore
+     bandfit`, the same code, the same analysis region: the DEM run's);
+  4. compares R_c(z) (difference in mean particle diameters) and W(z)
+     (continuum / DEM ratio) at the DEM's heights, and plots omega(r) at
+     four heights, R_c(z) and W(z), DEM and continuum on the same axes.
+
+Usage:
+  splitBottomComparison.py --out DIR --coefficients FILE
+      [--cell-size 0.001] [--creep off|on|both] NAME=CG.h5 [NAME=CG.h5 ...]
+Outputs in DIR: comparison.csv (per run and height), summary.csv (per run
+and law), <NAME>_<law>.png, and the case folders.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+import tomllib
+
+import h5py
+import numpy as np
+
+PROJECT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def results_of_a_run(folder, names):
+    """What a tutorial run leaves (time directories, logs, ...): not copied."""
+    def is_time(n):
+        try:
+            float(n)
+            return True
+        except ValueError:
+            return False
+    return [n for n in names if is_time(n) or n.startswith(("log.", "processor"))
+            or n in ("postProcessing", "results", "serial")]
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def run(cmd, log, cwd=None, env=None):
+    with open(log, "w") as f:
+        p = subprocess.run(cmd, cwd=cwd, env=env, stdout=f, stderr=subprocess.STDOUT)
+    if p.returncode != 0:
+        sys.stdout.write(open(log).read()[-3000:])
+        raise SystemExit("splitBottomComparison: FAILED: %s (log: %s)"
+                         % (" ".join(cmd), log))
+
+
+def dem_run(cg_path):
+    """Geometry, material and analysis region of a coarse-grained run."""
+    with h5py.File(cg_path, "r") as f:
+        a = dict(f.attrs)
+        cfg = tomllib.loads(a["sourceConfig"])
+        region = dict(f["analysis"].attrs)
+        d = float(f["material"].attrs["d"])
+        r = f["grid/r"][:]
+        z = f["grid/z"][:]
+        omega = f["fields/angularVelocity"][:]/(2*math.pi*float(a["rotationRate"]))
+        phi = f["fields/solidFraction"][:]
+    geo = cfg["geometry"]
+    if geo.get("type", "splitBottom") != "splitBottom":
+        raise SystemExit("%s: not a split-bottom run" % cg_path)
+    inside = ((r[None, :] >= region["excludeRBelow"]) & (r[None, :] <= region["excludeRAbove"])
+              & (z[:, None] >= region["excludeZBelow"]) & (z[:, None] <= region["excludeZAbove"]))
+    log = os.path.join(os.path.dirname(cg_path), "log.txt")
+    wall = None
+    if os.path.exists(log):
+        m = re.findall(r"completed at t = ([0-9.eE+-]+) s, .* ([0-9.eE+-]+) s wall",
+                       open(log).read())
+        if m:
+            wall = (float(m[-1][0]), float(m[-1][1]))
+    return {
+        "geometry": geo, "particles": cfg["particles"], "contact": cfg["contact"],
+        "bridge": cfg["liquidBridge"], "region": region, "d": d,
+        "sigma": float(a["surfaceTension"]) if cfg["contact"]["adhesion"] != "none" else 0.0,
+        "H": float(a["fillHeight"]), "Omega": float(a["rotationRate"]),
+        "solidFraction": float(np.mean(phi[inside])), "r": r, "z": z, "omega": omega,
+        "wall": wall,
+    }
+
+
+def write_geometry(dem, path, cell_size):
+    g = dem["geometry"]
+    t = float(g.get("wallLayerThickness", 1.0))*float(dem["particles"]["meanDiameter"])
+    if g.get("walls", "rough") != "rough":
+        t = 0.0
+    with open(path, "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; "
+                "object cellGeometry; }\n"
+                "// the continuum cell of a DEM run (splitBottomComparison.py):\n"
+                "// walls %.4g m inside the DEM's backing walls (its fixed layers)\n"
+                "Ri          %.9g;\nRo          %.9g;\nRs          %.9g;\n"
+                "H           %.9g;\nzBottom     %.9g;\nOmega       %.9g;\n"
+                "wedgeAngle  5;\ncellSize    %.9g;\n"
+                % (t, g["innerRadius"] + t, g["outerRadius"] - t, g["splitRadius"],
+                   dem["H"], t, dem["Omega"], cell_size))
+
+
+def write_law(dem, path, creep):
+    with open(path, "w") as f:
+        f.write("// splitBottomComparison.py: the DEM run's surface tension\n"
+                "softness        on;\nsmallPressure   on;\ncreep           %s;\n"
+                "cohesion        on;\nsigma           %.9g;\n"
+                % ("on" if creep else "off", dem["sigma"]))
+
+
+def band(path):
+    rows = read_csv(path)
+    return (np.array([float(r["z"]) for r in rows]), np.array([float(r["Rc"]) for r in rows]),
+            np.array([float(r["W"]) for r in rows]))
+
+
+def plot(name, dem, cont_cells, dem_band, cont_band, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
+    zs = dem["z"]
+    region = dem["region"]
+    rows = [i for i, z in enumerate(zs) if region["excludeZBelow"] <= z <= region["excludeZAbove"]]
+    picks = [rows[int(k*(len(rows) - 1)/3)] for k in range(4)] if rows else []
+    cz = np.array([float(c["z"]) for c in cont_cells])
+    cr = np.array([float(c["r"]) for c in cont_cells])
+    cw = np.array([float(c["omega"]) for c in cont_cells])
+    levels = np.unique(np.round(cz, 9))
+    for k, i in enumerate(picks):
+        col = "C%d" % k
+        ax[0].plot(dem["r"]*1e3, dem["omega"][i], "o", ms=3, color=col,
+                   label="DEM z = %.1f mm" % (zs[i]*1e3))
+        zc = levels[np.argmin(abs(levels - zs[i]))]
+        sel = np.isclose(cz, zc)
+        order = np.argsort(cr[sel])
+        ax[0].plot(cr[sel][order]*1e3, cw[sel][order], "-", color=col,
+                   label="continuum z = %.1f mm" % (zc*1e3))
+    ax[0].set_xlabel("r [mm]"); ax[0].set_ylabel("omega = u_phi / (2 pi r Omega)")
+    ax[0].legend(fontsize=7)
+    for (z, rc, w), lab, st in ((dem_band, "DEM", "o"), (cont_band, "continuum", "-")):
+        ax[1].plot(rc*1e3, z*1e3, st, label=lab)
+        ax[2].plot(w*1e3, z*1e3, st, label=lab)
+    ax[1].set_xlabel("R_c [mm]"); ax[1].set_ylabel("z [mm]"); ax[1].legend()
+    ax[2].set_xlabel("W [mm]"); ax[2].set_ylabel("z [mm]"); ax[2].legend()
+    fig.suptitle("split-bottom cell, %s: DEM vs continuum" % name)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="+", help="NAME=path/to/cg.h5")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--coefficients", required=True)
+    ap.add_argument("--cell-size", type=float, default=0.001)
+    ap.add_argument("--creep", choices=("off", "on", "both"), default="both")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    env = dict(os.environ, GRANULAR_PROJECT=PROJECT)
+    demcore = shutil.which("demCore") or os.path.join(PROJECT, "build", "demCore", "demCore")
+    creeps = {"off": [False], "on": [True], "both": [False, True]}[args.creep]
+
+    table, summary = [], []
+    for spec in args.runs:
+        name, _, cg = spec.partition("=")
+        dem = dem_run(cg)
+        d = dem["d"]
+        top = os.path.join(os.path.abspath(args.out), name)
+        os.makedirs(top, exist_ok=True)
+        dem_bf = os.path.join(top, "dem_bandfit.csv")
+        run([demcore, "bandfit", cg, "-o", dem_bf], os.path.join(top, "log.bandfit.dem"))
+        for creep in creeps:
+            law = "creepOn" if creep else "creepOff"
+            work = os.path.join(top, law)
+            shutil.rmtree(work, ignore_errors=True)
+            os.makedirs(work)
+            case = os.path.join(work, "splitBottomCell")
+            shutil.copytree(os.path.join(PROJECT, "tutorials", "splitBottomCell"), case,
+                            ignore=results_of_a_run)
+            shutil.copytree(os.path.join(PROJECT, "tutorials", "tools"), os.path.join(work, "tools"))
+            shutil.copy(os.path.join(PROJECT, "tutorials", "granularCoefficients"), work)
+            write_geometry(dem, os.path.join(work, "cellGeometry"), args.cell_size)
+            write_law(dem, os.path.join(case, "constant", "law.comparison"), creep)
+            tp = os.path.join(case, "constant", "transportProperties")
+            text = open(tp).read()
+            text = re.sub(r"solidFraction\s+[0-9.eE+-]+;",
+                          "solidFraction   %.6g;   // the DEM run's mean" % dem["solidFraction"], text)
+            open(tp, "w").write(text)
+            t0 = time.time()
+            run([os.path.join(case, "Allrun"), "-geometry", os.path.join(work, "cellGeometry"),
+                 "-coefficients", os.path.abspath(args.coefficients), "-law", "comparison"],
+                os.path.join(work, "log.Allrun"), cwd=case, env=env)
+            wall = time.time() - t0
+            latest = sorted(os.listdir(os.path.join(case, "postProcessing", "shearBandProfile")),
+                            key=float)[-1]
+            cells = os.path.join(case, "postProcessing", "shearBandProfile", latest, "cells.csv")
+            cont_bf = os.path.join(work, "continuum_bandfit.csv")
+            reg = dem["region"]
+            run([demcore, "bandfit", cells, "--exclude-r", str(reg["excludeRBelow"]),
+                 str(reg["excludeRAbove"]), "--exclude-z", str(reg["excludeZBelow"]),
+                 str(reg["excludeZAbove"]), "--fill-height", str(dem["H"]), "-o", cont_bf],
+                os.path.join(work, "log.bandfit.continuum"))
+            zd, rcd, wd = band(dem_bf)
+            zc, rcc, wc = band(cont_bf)
+            if len(zc) < 2 or len(zd) < 1:
+                raise SystemExit("%s %s: too few fitted heights" % (name, law))
+            keep = (zd >= zc.min()) & (zd <= zc.max())
+            rc_i = np.interp(zd[keep], zc, rcc)
+            w_i = np.interp(zd[keep], zc, wc)
+            diff = (rc_i - rcd[keep])/d
+            ratio = w_i/wd[keep]
+            for z, a, b, dd, wa, wb, q in zip(zd[keep], rcd[keep], rc_i, diff, wd[keep], w_i, ratio):
+                table.append([name, law, "%.6g" % z, "%.6g" % a, "%.6g" % b, "%.4f" % dd,
+                              "%.6g" % wa, "%.6g" % wb, "%.4f" % q])
+            torque = read_csv(os.path.join(os.path.dirname(cells), "torque.csv"))
+            tq = {t["patch"]: float(t["torqueFullCell"]) for t in torque}
+            summary.append({
+                "run": name, "law": law, "sigma": dem["sigma"], "heights": int(keep.sum()),
+                "maxAbsDeltaRc_d": float(np.max(np.abs(diff))),
+                "meanDeltaRc_d": float(np.mean(diff)),
+                "Rc_top_dem": float(rcd[keep][-1]), "Rc_top_continuum": float(rc_i[-1]),
+                "W_top_dem": float(wd[keep][-1]), "W_top_continuum": float(w_i[-1]),
+                "meanWratio": float(np.mean(ratio)),
+                "continuumWall_s": wall,
+                "demWall_s": dem["wall"][1] if dem["wall"] else float("nan"),
+                "demSimulated_s": dem["wall"][0] if dem["wall"] else float("nan"),
+                "torqueDriving_Nm": tq.get("outerWall", 0) + tq.get("bottomRotating", 0),
+            })
+            plot("%s (%s)" % (name, law), dem, read_csv(cells), (zd, rcd, wd), (zc, rcc, wc),
+                 os.path.join(args.out, "%s_%s.png" % (name, law)))
+            s = summary[-1]
+            print("  %-16s %-8s R_c top DEM %.2f mm, continuum %.2f mm (%+.2f d); "
+                  "W top DEM %.2f mm, continuum %.2f mm (ratio %.2f); max |dR_c| %.2f d; "
+                  "continuum %.0f s wall"
+                  % (name, law, s["Rc_top_dem"]*1e3, s["Rc_top_continuum"]*1e3,
+                     (s["Rc_top_continuum"] - s["Rc_top_dem"])/d, s["W_top_dem"]*1e3,
+                     s["W_top_continuum"]*1e3, s["W_top_continuum"]/s["W_top_dem"],
+                     s["maxAbsDeltaRc_d"], wall), flush=True)
+    with open(os.path.join(args.out, "comparison.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["run", "law", "z", "Rc_dem", "Rc_continuum", "deltaRc_over_d",
+                    "W_dem", "W_continuum", "W_ratio"])
+        w.writerows(table)
+    with open(os.path.join(args.out, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
+        w.writeheader()
+        w.writerows(summary)
+    print("splitBottomComparison: wrote comparison.csv, summary.csv and plots in %s" % args.out)
+
+
+if __name__ == "__main__":
+    main()
