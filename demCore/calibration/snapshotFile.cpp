@@ -136,10 +136,12 @@ SnapshotFile::SnapshotFile(const std::string& path)
 
 std::vector<SnapshotEntry> SnapshotFile::window(double tStart, double tEnd) const
 {
+    // a snapshot written at t = tStart up to round-off belongs to the window
+    const double eps = 1e-9*std::max(1.0, std::abs(tStart));
     std::vector<SnapshotEntry> w;
     for (const SnapshotEntry& e : entries_)
     {
-        if (e.time >= tStart && e.time <= tEnd)
+        if (e.time >= tStart - eps && e.time <= tEnd + eps)
         {
             w.push_back(e);
         }

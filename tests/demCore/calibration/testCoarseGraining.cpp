@@ -201,6 +201,8 @@ TEST(CoarseGraining, KernelConservesMass)
             for (std::size_t ir = 0; ir < res.nr; ++ir)
                 sum += res.density[res.index(iz, ir)]*wedge*res.r[ir]*dr*dz;
         EXPECT_NEAR(sum/M, 1.0, 1e-4) << kernelTypeName(t);
+        std::printf("mass conservation (%s): sum rho dV / M - 1 = %.2e\n",
+                    kernelTypeName(t).c_str(), sum/M - 1);
     }
 }
 
@@ -259,6 +261,9 @@ TEST(CoarseGraining, StressOfOneKnownContact)
     EXPECT_LT(maxErr/peak, 2e-3);
     // the volume integral of the contact stress is f . b
     EXPECT_NEAR(virial/(F*2*delta), 1.0, 1e-3);
+    std::printf("one contact: max |sigma_rr - hand| / peak = %.2e, "
+                "int sigma_rr dV / (f b) - 1 = %.2e\n", maxErr/peak,
+                virial/(F*2*delta) - 1);
     // pressure is positive (compressive) at the contact
     const std::size_t ir = static_cast<std::size_t>((r0 - 0.04)/dr);
     const std::size_t iz = static_cast<std::size_t>((z0 - 0.005)/dz);
@@ -293,6 +298,8 @@ TEST(CoarseGraining, WallContactIsIncluded)
             virial += res.stressContact[res.index(iz, ir)](2, 2)
                     *wedge*res.r[ir]*dr*dz;
     EXPECT_NEAR(virial/(F*(R - delta)), 1.0, 1e-3);
+    std::printf("wall contact: int sigma_zz dV / (f b) - 1 = %.2e\n",
+                virial/(F*(R - delta)) - 1);
 }
 
 
