@@ -150,31 +150,6 @@ std::vector<std::string> H5File::members(const std::string& group) const
     return names;
 }
 
-std::vector<std::string> H5File::attributeNames(const std::string& object) const
-{
-    H5Id o(H5Oopen(id(), object.c_str(), H5P_DEFAULT));
-    if (!o.valid())
-    {
-        fail("no object '" + object + "'");
-    }
-    H5O_info_t info;
-    H5Oget_info2(o.get(), &info, H5O_INFO_NUM_ATTRS);
-    std::vector<std::string> names;
-    for (hsize_t i = 0; i < info.num_attrs; ++i)
-    {
-        H5Id a(H5Aopen_by_idx
-        (
-            o.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT,
-            H5P_DEFAULT
-        ));
-        const ssize_t n = H5Aget_name(a.get(), 0, nullptr);
-        std::string name(static_cast<std::size_t>(n), '\0');
-        H5Aget_name(a.get(), static_cast<std::size_t>(n) + 1, &name[0]);
-        names.push_back(name);
-    }
-    return names;
-}
-
 bool H5File::hasAttribute
 (
     const std::string& object,

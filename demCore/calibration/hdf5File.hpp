@@ -59,7 +59,6 @@ public:
     // -- queries
     bool exists(const std::string& object) const;
     std::vector<std::string> members(const std::string& group) const;
-    std::vector<std::string> attributeNames(const std::string& object) const;
     bool hasAttribute(const std::string& object, const std::string& name) const;
 
     //- A numeric attribute; an array attribute gives all its values
