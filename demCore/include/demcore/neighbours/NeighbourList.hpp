@@ -27,6 +27,7 @@ public:
         std::int32_t i, j;
         std::int32_t image;
         ContactHistory h;
+        double rBridge = 0.0; //!< cached 2 R_i R_j/(R_i + R_j) (0: not yet computed)
     };
     struct WallPair
     {
@@ -42,6 +43,8 @@ public:
     //- Replace the lists (restart): histories taken over at the next build
     void restore(std::vector<Pair> pairs, std::vector<WallPair> wallPairs, std::size_t nParticles);
 
+    //- Position of particle i at the last build
+    const Vec3& reference(std::size_t i) const { return xRef_[i]; }
     //- Largest squared displacement of a particle since the last build
     double maxDisplacement2(const ParticleSet& p, int threads) const;
 
