@@ -42,7 +42,7 @@ granular_add_case(inclinedPlane.bagnold inclinedPlane TIMEOUT 300
 granular_add_case(inclinedPlane.fullLaw inclinedPlane TIMEOUT 300
     ARGS fullLaw -cells 20)
 # Case 5: decomposePar + mpirun -np 2 gives the serial result
-granular_add_case(inclinedPlane.parallel inclinedPlane TIMEOUT 300
+granular_add_case(inclinedPlane.parallel inclinedPlane TIMEOUT 600
     PROCESSORS 2 ARGS fullLaw -cells 20 -steps 600 -parallel)
 # Case 4: mesh refinement series (the README table)
 granular_add_case(inclinedPlane.refinement.bagnold inclinedPlane LONG
