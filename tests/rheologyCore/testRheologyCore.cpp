@@ -337,6 +337,12 @@ struct InvalidCase
     const char* allowed;
 };
 
+// Readable names in the test list instead of the parameter's bytes
+void PrintTo(const InvalidCase& ic, std::ostream* os)
+{
+    *os << ic.key << " = " << ic.value;
+}
+
 class InvalidCoefficient : public ::testing::TestWithParam<InvalidCase> {};
 
 TEST_P(InvalidCoefficient, RejectedWithKeyValueAndRange)
