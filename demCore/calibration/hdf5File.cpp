@@ -164,7 +164,7 @@ bool H5File::hasAttribute
         > 0;
 }
 
-bool H5File::attributeIsString
+H5Id H5File::openAttribute
 (
     const std::string& object,
     const std::string& name
@@ -178,6 +178,16 @@ bool H5File::attributeIsString
     {
         fail("no attribute '" + name + "' on '" + object + "'");
     }
+    return a;
+}
+
+bool H5File::attributeIsString
+(
+    const std::string& object,
+    const std::string& name
+) const
+{
+    const H5Id a = openAttribute(object, name);
     H5Id t(H5Aget_type(a.get()));
     return H5Tget_class(t.get()) == H5T_STRING;
 }
@@ -188,14 +198,7 @@ std::vector<double> H5File::readAttributeNumbers
     const std::string& name
 ) const
 {
-    H5Id a(H5Aopen_by_name
-    (
-        id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT
-    ));
-    if (!a.valid())
-    {
-        fail("no attribute '" + name + "' on '" + object + "'");
-    }
+    const H5Id a = openAttribute(object, name);
     H5Id t(H5Aget_type(a.get()));
     const H5T_class_t cls = H5Tget_class(t.get());
     if (cls != H5T_FLOAT && cls != H5T_INTEGER)
@@ -239,14 +242,7 @@ std::string H5File::readAttributeString
     const std::string& name
 ) const
 {
-    H5Id a(H5Aopen_by_name
-    (
-        id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT
-    ));
-    if (!a.valid())
-    {
-        fail("no attribute '" + name + "' on '" + object + "'");
-    }
+    const H5Id a = openAttribute(object, name);
     H5Id t(H5Aget_type(a.get()));
     if (H5Tget_class(t.get()) != H5T_STRING)
     {

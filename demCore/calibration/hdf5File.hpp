@@ -146,6 +146,8 @@ private:
         hid_t fileType,
         hid_t memType
     );
+    //- The attribute NAME of OBJECT; fails naming both when absent
+    H5Id openAttribute(const std::string& object, const std::string& name) const;
     [[noreturn]] void fail(const std::string& what) const;
 };
 
