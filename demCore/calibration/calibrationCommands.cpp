@@ -450,12 +450,7 @@ ShearBandAnalysis analyseProfileTable
             ++failed;
             continue;
         }
-        ShearBandRow row;
-        row.z = 1e-9*static_cast<double>(h.first);
-        row.A = f.A; row.B = f.B; row.Rc = f.Rc; row.W = f.W;
-        row.seA = f.seA; row.seB = f.seB; row.seRc = f.seRc; row.seW = f.seW;
-        row.nPoints = f.nPoints;
-        out.rows.push_back(row);
+        out.rows.push_back(shearBandRow(1e-9*static_cast<double>(h.first), f));
     }
     std::ostringstream msg;
     if (failed > 0)

@@ -118,6 +118,23 @@ ErfProfileFit fitErfProfile
 }
 
 
+ShearBandRow shearBandRow(double z, const ErfProfileFit& f)
+{
+    ShearBandRow row;
+    row.z = z;
+    row.A = f.A;
+    row.B = f.B;
+    row.Rc = f.Rc;
+    row.W = f.W;
+    row.seA = f.seA;
+    row.seB = f.seB;
+    row.seRc = f.seRc;
+    row.seW = f.seW;
+    row.nPoints = f.nPoints;
+    return row;
+}
+
+
 void fitWidthLaw(ShearBandAnalysis& out, std::ostream& msg)
 {
     // W(z) = W_top [1 - (1 - z/H)^2]^beta
@@ -240,17 +257,7 @@ ShearBandAnalysis analyseShearBand
             ++failed;
             continue;
         }
-        ShearBandRow row;
-        row.z = z;
-        row.A = f.A;
-        row.B = f.B;
-        row.Rc = f.Rc;
-        row.W = f.W;
-        row.seA = f.seA;
-        row.seB = f.seB;
-        row.seRc = f.seRc;
-        row.seW = f.seW;
-        row.nPoints = f.nPoints;
+        ShearBandRow row = shearBandRow(z, f);
         row.gammaDotMaxCg = gdMax;
         const rh::ShearRate gm =
             rh::shearBandMaximumShearRate(row.Rc, row.W, cg.rotationRate);

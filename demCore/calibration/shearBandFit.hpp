@@ -70,6 +70,9 @@ ErfProfileFit fitErfProfile
     const std::vector<double>& omega
 );
 
+//- The row of height z with the erf fit's values (predictions left 0)
+ShearBandRow shearBandRow(double z, const ErfProfileFit& f);
+
 //- W(z) = W_top [1 - (1 - z/H)^2]^beta, Eq. (width2), fitted to the rows'
 //  widths (at least 4); fills widthFitted, Wtop, beta, their errors and
 //  nWidthPoints of out, and appends what failed to msg
