@@ -177,8 +177,8 @@ def compare(case, law, other):
     u_ref = ff.read_field(ref, t_ref, "U", n)[:, 0]
     u = ff.read_field(case, t, "U", n)[:, 0]
     p = ff.read_field(case, t, "p", n)
-    du = np.max(np.abs(u - u_ref))/np.max(np.abs(u_ref))
-    dp = np.max(np.abs(p - p_ref))/np.max(np.abs(p_ref))
+    du = ff.max_relative_difference(u_ref, u)
+    dp = ff.max_relative_difference(p_ref, p)
     print("inclinedPlane %s: parallel (2 ranks) at t = %s vs serial at t = %s"
           % (law, t, t_ref))
     print("  max relative difference: U %.3e, p %.3e (tolerance %g)"

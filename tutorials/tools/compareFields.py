@@ -11,8 +11,6 @@ import argparse
 import os
 import sys
 
-import numpy as np
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import foamFields  # noqa: E402
 
@@ -28,11 +26,7 @@ def main():
     for name in args.fields:
         a = foamFields.read_internal_field(os.path.join(args.a, name))
         b = foamFields.read_internal_field(os.path.join(args.b, name))
-        if a.shape != b.shape:
-            raise SystemExit("%s: shapes differ: %s vs %s" % (name, a.shape, b.shape))
-        diff = np.abs(a - b) if a.ndim == 1 else np.linalg.norm(a - b, axis=1)
-        scale = np.max(np.abs(a) if a.ndim == 1 else np.linalg.norm(a, axis=1))
-        rel = float(np.max(diff)/scale) if scale > 0 else float(np.max(diff))
+        rel = foamFields.max_relative_difference(a, b)
         worst = max(worst, rel)
         print("%-6s max relative difference %.3e (tolerance %.1e)"
               % (name, rel, args.tolerance))

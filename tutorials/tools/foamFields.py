@@ -111,3 +111,16 @@ def set_internal_field(path, values):
         raise RuntimeError(path + ": no uniform internalField to replace")
     with open(path, "w") as f:
         f.write(text)
+
+
+def max_relative_difference(a, b):
+    """max over cells of |a - b| / max |a|: scalars by absolute value,
+    vectors (shape (n, 3)) by magnitude (serial vs parallel checks)."""
+    a = np.asarray(a)
+    b = np.asarray(b)
+    if a.shape != b.shape:
+        raise RuntimeError("shapes differ: %s vs %s" % (a.shape, b.shape))
+    mag = (lambda x: np.abs(x)) if a.ndim == 1 else (lambda x: np.linalg.norm(x, axis=1))
+    scale = np.max(mag(a))
+    diff = np.max(mag(a - b))
+    return float(diff/scale) if scale > 0 else float(diff)
