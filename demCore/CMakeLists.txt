@@ -45,9 +45,10 @@ target_compile_definitions(demCoreEngine
     PUBLIC DEMCORE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demCoreEngine
     PUBLIC granular::rheologyCore OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
-target_compile_options(demCoreEngine PRIVATE -Wall -Wextra)
+target_compile_options(demCoreEngine PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
 if(DEMCORE_NATIVE)
     target_compile_options(demCoreEngine PUBLIC -march=native)
+    target_compile_options(demCoreEngine PRIVATE -mprefer-vector-width=512 -mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather)
 endif()
 
 # ---- the coarse-graining / fitting / campaign commands (other half) -------

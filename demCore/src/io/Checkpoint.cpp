@@ -19,7 +19,7 @@ void writeHistories(hid_t g, const std::vector<P>& v)
         slide.push_back(q.h.slide);
         roll.push_back(q.h.roll);
         twist.push_back(q.h.twist);
-        bridge.push_back(q.h.bridge);
+        bridge.push_back(std::int8_t(q.h.bridge));
     }
     h5::write(g, "slide", slide);
     h5::write(g, "roll", roll);
@@ -68,7 +68,9 @@ void writeCheckpoint(const std::string& path, const System& sys, const RunClock&
         h5::write(g, "torque", s.t);
         h5::write(g, "radius", s.radius);
         h5::write(g, "kind", s.kind);
-        const auto& pairs = sys.neighbours().pairs();
+        const auto& table = sys.neighbours().pairs();
+        std::vector<NeighbourList::Pair> pairs;
+        for (std::size_t k = 0; k < table.size(); ++k) pairs.push_back(table.getPair(k));
         h5::Handle pg = h5::createGroup(f, "pairs");
         std::vector<std::int32_t> i, j, img;
         for (const auto& q : pairs) { i.push_back(q.i); j.push_back(q.j); img.push_back(q.image); }

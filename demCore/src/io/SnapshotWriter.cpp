@@ -86,20 +86,20 @@ void SnapshotWriter::write(const System& sys)
     std::vector<Vec3> force, branch, point;
     std::vector<std::int8_t> bridge;
     const auto& pairs = sys.neighbours().pairs();
-    const auto& pf = sys.pairForces();
+    const auto& pf = sys.pairRecords();
     for (std::size_t k = 0; k < pairs.size() && k < pf.size(); ++k)
     {
-        if (!(pf[k].flags & 1)) continue;
-        const auto& q = pairs[k];
+        if (!(pf.flags[k] & 1)) continue;
+        const auto q = pairs.getPair(k);
         const Vec3 b = s.x[q.i] - sys.imagePosition(q);
         const double dist = norm(b);
         const double overlap = s.radius[q.i] + s.radius[q.j] - dist;
         ci.push_back(q.i);
         cj.push_back(q.j);
-        force.push_back(pf[k].f);
+        force.push_back(pf.force(k));
         branch.push_back(b);
         point.push_back(s.x[q.i] - ((s.radius[q.i] - 0.5*overlap)/dist)*b);
-        bridge.push_back(std::int8_t((pf[k].flags & 2) ? 1 : 0));
+        bridge.push_back(std::int8_t((pf.flags[k] & 2) ? 1 : 0));
     }
     const auto& wp = sys.neighbours().wallPairs();
     const auto& wf = sys.wallForces();

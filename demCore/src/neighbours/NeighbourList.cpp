@@ -21,15 +21,15 @@ struct Point
 void NeighbourList::index(std::size_t n)
 {
     iStart_.assign(n + 1, 0);
-    for (const auto& q : pairs_) ++iStart_[q.i + 1];
+    for (const auto i : pairs_.i) ++iStart_[std::size_t(i) + 1];
     for (std::size_t i = 0; i < n; ++i) iStart_[i + 1] += iStart_[i];
 
     jStart_.assign(n + 1, 0);
-    for (const auto& q : pairs_) ++jStart_[q.j + 1];
+    for (const auto j : pairs_.j) ++jStart_[std::size_t(j) + 1];
     for (std::size_t i = 0; i < n; ++i) jStart_[i + 1] += jStart_[i];
     jList_.resize(pairs_.size());
     std::vector<std::size_t> fill(jStart_.begin(), jStart_.end() - 1);
-    for (std::size_t p = 0; p < pairs_.size(); ++p) jList_[fill[pairs_[p].j]++] = std::int32_t(p);
+    for (std::size_t p = 0; p < pairs_.size(); ++p) jList_[fill[std::size_t(pairs_.j[p])]++] = std::int32_t(p);
 
     wStart_.assign(n + 1, 0);
     for (const auto& q : walls_) ++wStart_[q.i + 1];
@@ -38,7 +38,7 @@ void NeighbourList::index(std::size_t n)
 
 void NeighbourList::restore(std::vector<Pair> pairs, std::vector<WallPair> wallPairs, std::size_t n)
 {
-    pairs_ = std::move(pairs);
+    pairs_.assign(pairs);
     walls_ = std::move(wallPairs);
     index(n);
 }
@@ -57,13 +57,15 @@ double NeighbourList::maxDisplacement2(const ParticleSet& p, int threads) const
     return m;
 }
 
-void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRange, int threads)
+void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRange, int threads,
+                          double bridgedRange)
 {
     const std::size_t n = p.size();
     if (iStart_.size() != n + 1) { pairs_.clear(); walls_.clear(); index(n); }
     double rmax = 0.0;
     for (double r : p.radius) rmax = std::max(rmax, r);
-    const double cut = 2.0*rmax + extraRange;
+    const double searchRange = std::max(extraRange, bridgedRange);
+    const double cut = 2.0*rmax + searchRange;
 
     // 1. real particles and their ghosts
     std::vector<Point> pts;
@@ -120,7 +122,7 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
     std::vector<std::vector<Pair>> part(nt);
     std::vector<std::vector<WallPair>> wallPart(nt);
     const auto& walls = d.walls();
-    const std::vector<Pair>& old = pairs_;
+    const PairTable& old = pairs_;
     const std::vector<WallPair>& oldW = walls_;
     #pragma omp parallel num_threads(nt)
     {
@@ -131,6 +133,8 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
         const std::size_t b = n*std::size_t(t)/std::size_t(nt), e = n*std::size_t(t + 1)/std::size_t(nt);
         auto& out = part[t];
         auto& wout = wallPart[t];
+        struct Candidate { Pair q; bool near; };
+        std::vector<Candidate> found;
         for (std::size_t i = b; i < e; ++i)
         {
             const Vec3 xi = p.x[i];
@@ -138,7 +142,7 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
             const bool fixedI = p.kind[i] != Free;
             long c[3];
             cellOf(xi, c);
-            const std::size_t first = out.size();
+            found.clear();
             for (long dz = -1; dz <= 1; ++dz)
             {
                 const long cz = c[2] + dz;
@@ -157,26 +161,32 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
                             const Point& q = pts[order[s]];
                             if (std::size_t(q.owner) <= i) continue;
                             if (fixedI && p.kind[q.owner] != Free) continue;
-                            const double rc = ri + p.radius[q.owner] + extraRange;
-                            if (norm2(xi - q.x) >= rc*rc) continue;
-                            out.push_back({std::int32_t(i), q.owner, q.image, ContactHistory{}});
+                            const double sumR = ri + p.radius[q.owner];
+                            const double rc = sumR + searchRange, rn = sumR + extraRange;
+                            const double dist2 = norm2(xi - q.x);
+                            if (dist2 >= rc*rc) continue;
+                            found.push_back({Pair{std::int32_t(i), q.owner, q.image, ContactHistory{}}, dist2 < rn*rn});
                         }
                     }
                 }
             }
             // keep a deterministic order independent of the cell walk: by j
-            std::sort(out.begin() + long(first), out.end(),
-                      [](const Pair& a, const Pair& b) { return a.j < b.j || (a.j == b.j && a.image < b.image); });
-            // carry histories over from the previous list
-            if (i + 1 < iStart_.size())
-                for (std::size_t k = first; k < out.size(); ++k)
+            std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b)
+                      { return a.q.j < b.q.j || (a.q.j == b.q.j && a.q.image < b.q.image); });
+            for (Candidate& f : found)
+            {
+                // carry the history over from the previous list
+                if (i + 1 < iStart_.size())
                     for (std::size_t o = iStart_[i]; o < iStart_[i + 1]; ++o)
-                        if (old[o].j == out[k].j) { out[k].h = old[o].h; break; }
+                        if (old.j[o] == f.q.j) { f.q.h = old.history(o); break; }
+                // beyond extraRange only a pair that holds a bridge can act
+                if (f.near || f.q.h.bridge != 0) out.push_back(f.q);
+            }
             if (fixedI) continue;
             for (std::size_t w = 0; w < walls.size(); ++w)
             {
                 Vec3 nw;
-                if (walls[w].distance(xi, nw) - ri >= extraRange) continue;
+                if (walls[w].distance(xi, nw) - ri >= searchRange) continue;
                 WallPair wp{std::int32_t(i), std::int32_t(w), ContactHistory{}};
                 for (std::size_t o = wStart_[i]; o < wStart_[i + 1]; ++o)
                     if (oldW[o].wall == wp.wall) { wp.h = oldW[o].h; break; }
@@ -184,18 +194,19 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
             }
         }
     }
-    std::vector<Pair> pairs;
+    PairTable pairs;
     std::vector<WallPair> wallPairs;
     std::size_t np = 0, nw = 0;
     for (int t = 0; t < nt; ++t) { np += part[t].size(); nw += wallPart[t].size(); }
-    pairs.reserve(np);
+    pairs.resize(np);
     wallPairs.reserve(nw);
+    std::size_t k = 0;
     for (int t = 0; t < nt; ++t)
     {
-        pairs.insert(pairs.end(), part[t].begin(), part[t].end());
+        for (const Pair& q : part[t]) pairs.set(k++, q);
         wallPairs.insert(wallPairs.end(), wallPart[t].begin(), wallPart[t].end());
     }
-    pairs_.swap(pairs);
+    std::swap(pairs_, pairs);
     walls_.swap(wallPairs);
     index(n);
     xRef_ = p.x;

@@ -1,6 +1,8 @@
 #include "demcore/sim/System.hpp"
-#include "rheologyCore.H"
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace demcore
 {
@@ -8,7 +10,7 @@ namespace demcore
 System::System(ParticleSet particles, std::shared_ptr<const Domain> domain,
                ContactLaw law, ContactLaw wallLaw, Settings settings)
     : p_(std::move(particles)), domain_(std::move(domain)), law_(std::move(law)),
-      wallLaw_(std::move(wallLaw)), s_(settings)
+      wallLaw_(std::move(wallLaw)), s_(settings), imageTable_(domain_->images())
 {
     double rmax = 0.0;
     for (double r : p_.radius) rmax = std::max(rmax, r);
@@ -40,10 +42,13 @@ void System::rebuild()
         p_.t[i] = m.rotate(p_.t[i]);
         if (listed)
         {
+            PairTable& q = pairs;
             for (std::size_t o = list_.firstBegin(i); o < list_.firstBegin(i + 1); ++o)
             {
-                pairs[o].h.slide = m.rotate(pairs[o].h.slide);
-                pairs[o].h.roll = m.rotate(pairs[o].h.roll);
+                const Vec3 slide = m.rotate(Vec3{q.slideX[o], q.slideY[o], q.slideZ[o]});
+                const Vec3 roll = m.rotate(Vec3{q.rollX[o], q.rollY[o], q.rollZ[o]});
+                q.slideX[o] = slide.x; q.slideY[o] = slide.y; q.slideZ[o] = slide.z;
+                q.rollX[o] = roll.x; q.rollY[o] = roll.y; q.rollZ[o] = roll.z;
             }
             for (std::size_t o = list_.wallBegin(i); o < list_.wallBegin(i + 1); ++o)
             {
@@ -52,204 +57,145 @@ void System::rebuild()
             }
         }
     }
-    const double range = std::max(law_.interactionRange(), wallLaw_.interactionRange()) + s_.skin;
-    list_.build(p_, *domain_, range, s_.threads);
+    // a pair apart by more than the skin acts only through a bridge it
+    // already holds: listed up to the bridge range only then
+    const double bridged = std::max(law_.interactionRange(), wallLaw_.interactionRange()) + s_.skin;
+    list_.build(p_, *domain_, s_.skin, s_.threads, bridged);
     // records are indexed by the new list: start from zero (the kernel
     // skips clearing records that are already clear)
-    pf_.assign(list_.pairs().size(), PairForce{});
+    records_.reset(list_.pairs().size());
     wf_.assign(list_.wallPairs().size(), PairForce{});
     forceRebuild_ = false;
 }
 
 void System::computeForces(bool kick)
 {
-    pf_.resize(list_.pairs().size());
+    if (records_.size() != list_.pairs().size()) records_.reset(list_.pairs().size());
     wf_.resize(list_.wallPairs().size());
     const bool t = law_.hasTangential(), r = law_.hasRollingOrTorsion(), b = law_.adhesive();
     if (b)
     {
-        if (r) computeForcesAs<true, true, true>(kick);
-        else if (t) computeForcesAs<true, false, true>(kick);
-        else computeForcesAs<false, false, true>(kick);
+        if (r) forcesAs<true, true, true>(kick);
+        else if (t) forcesAs<true, false, true>(kick);
+        else forcesAs<false, false, true>(kick);
     }
     else
     {
-        if (r) computeForcesAs<true, true, false>(kick);
-        else if (t) computeForcesAs<true, false, false>(kick);
-        else computeForcesAs<false, false, false>(kick);
+        if (r) forcesAs<true, true, false>(kick);
+        else if (t) forcesAs<true, false, false>(kick);
+        else forcesAs<false, false, false>(kick);
     }
 }
 
 template<bool Tangential, bool RollTorsion, bool Bridge>
-void System::computeForcesAs(bool kick)
+void System::forcesAs(bool kick)
 {
-    const double h = 0.5*s_.dt;
-    const Image* images = domain_->images().data();
-    NeighbourList::Pair* pairs = list_.pairs().data();
-    NeighbourList::WallPair* wallPairs = list_.wallPairs().data();
-    const auto& walls = domain_->walls();
-    PairForce* pf = pf_.data();
-    PairForce* wf = wf_.data();
-    const double dt = s_.dt;
-    const double rangeP = law_.interactionRange();
-    const double rangeW = wallLaw_.interactionRange();
-    const long n = long(p_.size());
-    const Vec3* x = p_.x.data();
-    const Vec3* v = p_.v.data();
-    const Vec3* w = p_.w.data();
-    const double* R = p_.radius.data();
-    const std::int8_t* kind = p_.kind.data();
-    Vec3* force = p_.f.data();
-    Vec3* torque = p_.t.data();
-    const Vec3 g = s_.gravity;
-
+    const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
+    const std::size_t n = p_.size();
+    const std::int64_t* first = list_.pairs().i.data();
+    const std::int32_t* second = list_.secondPairs().data();
     #pragma omp parallel num_threads(s_.threads)
     {
-        // pass 1: pairs by their first particle, walls; sums on i
-        #pragma omp for schedule(static)
-        for (long i = 0; i < n; ++i)
+        // whole blocks per thread: the kernel is then called on the same pair
+        // ranges for any thread count, so the same pairs fall in its vector
+        // body and its scalar remainder (which may round differently)
+        std::size_t begin = 0, end = n;
+#ifdef _OPENMP
+        const std::size_t blocks = (n + sumBlock - 1)/sumBlock;
+        const std::size_t nt = std::size_t(omp_get_num_threads()), t = std::size_t(omp_get_thread_num());
+        begin = std::min(n, blocks*t/nt*sumBlock);
+        end = std::min(n, blocks*(t + 1)/nt*sumBlock);
+#endif
+        // Blocks of particles: the kernel on the pairs whose first particle
+        // is in the block, then the sums of the block's particles while their
+        // records are still in cache. A particle can be summed once every
+        // pair it is second in has been evaluated: pairs of earlier particles
+        // of this thread are; a particle with a pair from another thread's
+        // range (its smallest first index, the first of its second pairs, is
+        // below begin) waits for the barrier. Such a particle is also the only
+        // kind another thread's kernel reads, so no velocity is kicked before
+        // every pair has read it. The sums do not depend on when they run.
+        std::vector<std::size_t> deferred;
+        for (std::size_t b = begin; b < end; b += sumBlock)
         {
-            const bool freeI = kind[i] == Free;
-            Vec3 F = freeI ? p_.mass[i]*g : Vec3{}, T;
-            const Vec3 xi = x[i], vi = v[i], wi = w[i];
-            const double Ri = R[i];
-            const std::size_t kEnd = list_.firstBegin(std::size_t(i) + 1);
-            for (std::size_t k = list_.firstBegin(std::size_t(i)); k < kEnd; ++k)
+            const std::size_t e = std::min(end, b + sumBlock);
+            evaluatePairs<Tangential, RollTorsion, Bridge>(law_, in, imageTable_, list_.pairs(), records_,
+                                                           list_.firstBegin(b), list_.firstBegin(e));
+            for (std::size_t i = b; i < e; ++i)
             {
-                NeighbourList::Pair& q = pairs[k];
-                const int j = q.j;
-                Vec3 xj = x[j], vj = v[j], wj = w[j];
-                if (q.image != 0)
-                {
-                    const Image& m = images[q.image];
-                    xj = m.apply(xj);
-                    vj = m.rotate(vj);
-                    wj = m.rotate(wj);
-                }
-                const Vec3 d = xi - xj;
-                const double sumR = Ri + R[j];
-                const double reach = sumR + rangeP;
-                const double dist2 = norm2(d);
-                PairForce& out = pf[k];
-                if (dist2 >= reach*reach)
-                {
-                    // out of reach: the contact (or bridge) is over
-                    if (out.flags) out = PairForce{};
-                    if (q.h.bridge || q.h.slide.x != 0.0 || q.h.slide.y != 0.0 || q.h.slide.z != 0.0
-                        || (RollTorsion && (norm2(q.h.roll) != 0.0 || q.h.twist != 0.0)))
-                        q.h = ContactHistory{};
-                    continue;
-                }
-                if constexpr (Bridge)
-                {
-                    // apart and without a bridge: nothing acts (a bridge
-                    // forms only on contact)
-                    if (q.h.bridge == 0 && dist2 > sumR*sumR)
-                    {
-                        if (out.flags) out = PairForce{};
-                        if (Tangential && (q.h.slide.x != 0.0 || q.h.slide.y != 0.0 || q.h.slide.z != 0.0))
-                            q.h = ContactHistory{};
-                        continue;
-                    }
-                }
-                ContactKinematics c;
-                const double dist = std::sqrt(dist2);
-                c.n = (1.0/dist)*d;
-                c.overlap = sumR - dist;
-                c.leverI = Ri - 0.5*c.overlap;
-                c.leverJ = R[j] - 0.5*c.overlap;
-                c.vRel = vi - vj - cross(c.leverI*wi + c.leverJ*wj, c.n);
-                c.vn = dot(c.vRel, c.n);
-                c.vt = c.vRel - c.vn*c.n;
-                c.dt = dt;
-                if constexpr (Bridge)
-                {
-                    if (q.rBridge == 0.0) q.rBridge = granular::rheology::effectiveRadius(Ri, R[j]);
-                    c.rBridge = q.rBridge;
-                }
-                if constexpr (RollTorsion)
-                {
-                    c.omegaRel = wi - wj;
-                    c.rRoll = Ri*R[j]/sumR;
-                }
-                const ContactForce cf = law_.evaluateAs<Tangential, RollTorsion, Bridge>(c, q.h);
-                out.f = cf.force;
-                out.tj = cf.torqueJ;
-                out.image = q.image;
-                out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
-                F += cf.force;
-                T += cf.torqueI;
+                const std::size_t s0 = list_.secondBegin(i);
+                if (s0 < list_.secondBegin(i + 1) && std::size_t(first[second[s0]]) < begin) deferred.push_back(i);
+                else sumParticle(i, kick);
             }
-            if (freeI)
-            {
-                const std::size_t wEnd = list_.wallBegin(std::size_t(i) + 1);
-                for (std::size_t k = list_.wallBegin(std::size_t(i)); k < wEnd; ++k)
-                {
-                    NeighbourList::WallPair& q = wallPairs[k];
-                    const Wall& wall = walls[q.wall];
-                    ContactKinematics c;
-                    const double dist = wall.distance(xi, c.n);
-                    PairForce& out = wf[k];
-                    if (dist - Ri >= rangeW)
-                    {
-                        q.h = ContactHistory{};
-                        out = PairForce{};
-                        continue;
-                    }
-                    c.overlap = Ri - dist;
-                    c.leverI = Ri - 0.5*c.overlap;
-                    const Vec3 point = xi - c.leverI*c.n;
-                    c.vRel = vi - c.leverI*cross(wi, c.n) - wall.velocity(point);
-                    c.vn = dot(c.vRel, c.n);
-                    c.vt = c.vRel - c.vn*c.n;
-                    c.omegaRel = wi - wall.angularVelocity(point);
-                    c.rBridge = Ri;
-                    c.rRoll = Ri;
-                    c.dt = dt;
-                    const ContactForce cf = wallLaw_.evaluate(c, q.h);
-                    out.f = cf.force;
-                    out.tj = Vec3{};
-                    out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
-                    F += cf.force;
-                    T += cf.torqueI;
-                }
-            }
-            force[i] = F;
-            torque[i] = T;
         }
+        #pragma omp barrier
+        for (const std::size_t i : deferred) sumParticle(i, kick);
+    }
+}
 
-        // pass 2: the records of the pairs where i is the second particle
-        const std::int32_t* jl = list_.secondPairs().data();
-        #pragma omp for schedule(static)
-        for (long i = 0; i < n; ++i)
+void System::sumParticle(std::size_t i, bool kick)
+{
+    Vec3* force = p_.f.data();
+    Vec3* torque = p_.t.data();
+    if (p_.kind[i] != Free) { force[i] = Vec3{}; torque[i] = Vec3{}; return; }
+    const PairRecords& rec = records_;
+    // the order of the sums is fixed: gravity, pairs where i is first,
+    // walls, pairs where i is second
+    Vec3 F = p_.mass[i]*s_.gravity, T;
+    const std::size_t kEnd = list_.firstBegin(i + 1);
+    for (std::size_t k = list_.firstBegin(i); k < kEnd; ++k)
+    {
+        F += rec.force(k);
+        T += rec.torqueI(k);
+    }
+    const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+    const double Ri = p_.radius[i];
+    const std::size_t wEnd = list_.wallBegin(i + 1);
+    for (std::size_t k = list_.wallBegin(i); k < wEnd; ++k)
+    {
+        NeighbourList::WallPair& q = list_.wallPairs()[k];
+        const Wall& wall = domain_->walls()[q.wall];
+        ContactKinematics c;
+        const double dist = wall.distance(xi, c.n);
+        PairForce& out = wf_[k];
+        if (dist - Ri >= wallLaw_.interactionRange())
         {
-            if (kind[i] != Free) { force[i] = Vec3{}; torque[i] = Vec3{}; continue; }
-            Vec3 F = force[i], T = torque[i];
-            const std::size_t sEnd = list_.secondBegin(std::size_t(i) + 1);
-            for (std::size_t s = list_.secondBegin(std::size_t(i)); s < sEnd; ++s)
-            {
-                const std::size_t k = std::size_t(jl[s]);
-                const PairForce& r = pf[k];
-                if (r.image != 0)
-                {
-                    const Image& m = images[r.image];
-                    F -= m.rotateBack(r.f);
-                    T += m.rotateBack(r.tj);
-                }
-                else
-                {
-                    F -= r.f;
-                    T += r.tj;
-                }
-            }
-            force[i] = F;
-            torque[i] = T;
-            if (kick)
-            {
-                p_.v[i] += (h*p_.invMass[i])*F;
-                p_.w[i] += (h*p_.invInertia[i])*T;
-            }
+            q.h = ContactHistory{};
+            out = PairForce{};
+            continue;
         }
+        c.overlap = Ri - dist;
+        c.leverI = Ri - 0.5*c.overlap;
+        const Vec3 point = xi - c.leverI*c.n;
+        c.vRel = vi - c.leverI*cross(wi, c.n) - wall.velocity(point);
+        c.vn = dot(c.vRel, c.n);
+        c.vt = c.vRel - c.vn*c.n;
+        c.omegaRel = wi - wall.angularVelocity(point);
+        c.rBridge = Ri;
+        c.rRoll = Ri;
+        c.dt = s_.dt;
+        const ContactForce cf = wallLaw_.evaluate(c, q.h);
+        out.f = cf.force;
+        out.tj = Vec3{};
+        out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
+        F += cf.force;
+        T += cf.torqueI;
+    }
+    const std::int32_t* jl = list_.secondPairs().data();
+    const std::size_t sEnd = list_.secondBegin(i + 1);
+    for (std::size_t s = list_.secondBegin(i); s < sEnd; ++s)
+    {
+        const std::size_t k = std::size_t(jl[s]);
+        F += rec.forceOnJ(k);
+        T += rec.torqueOnJ(k);
+    }
+    force[i] = F;
+    torque[i] = T;
+    if (kick)
+    {
+        const double h = 0.5*s_.dt;
+        p_.v[i] += (h*p_.invMass[i])*F;
+        p_.w[i] += (h*p_.invInertia[i])*T;
     }
 }
 
@@ -292,11 +238,11 @@ std::size_t System::contacts() const
 {
     std::size_t c = 0;
     const auto& pairs = list_.pairs();
-    for (std::size_t k = 0; k < pf_.size() && k < pairs.size(); ++k)
+    for (std::size_t k = 0; k < records_.size() && k < pairs.size(); ++k)
     {
-        if (!(pf_[k].flags & 1)) continue;
-        const Vec3 d = p_.x[pairs[k].i] - imagePosition(pairs[k]);
-        const double r = p_.radius[pairs[k].i] + p_.radius[pairs[k].j];
+        if (!(records_.flags[k] & 1)) continue;
+        const Vec3 d = p_.x[pairs.i[k]] - imagePosition(k);
+        const double r = p_.radius[pairs.i[k]] + p_.radius[pairs.j[k]];
         c += norm2(d) < r*r;
     }
     Vec3 n;
@@ -312,7 +258,7 @@ std::size_t System::contacts() const
 std::size_t System::bridges() const
 {
     std::size_t c = 0;
-    for (const auto& r : pf_) c += (r.flags & 2) != 0;
+    for (const auto f : records_.flags) c += (f & 2) != 0;
     for (const auto& r : wf_) c += (r.flags & 2) != 0;
     return c;
 }
@@ -328,9 +274,10 @@ double System::gravitationalEnergy() const
 double System::elasticEnergy() const
 {
     double e = 0.0;
-    for (const auto& q : list_.pairs())
+    const auto& pairs = list_.pairs();
+    for (std::size_t k = 0; k < pairs.size(); ++k)
     {
-        const double delta = p_.radius[q.i] + p_.radius[q.j] - norm(p_.x[q.i] - imagePosition(q));
+        const double delta = p_.radius[pairs.i[k]] + p_.radius[pairs.j[k]] - norm(p_.x[pairs.i[k]] - imagePosition(k));
         if (delta > 0.0) e += law_.parts().normal.energy(delta);
     }
     Vec3 n;

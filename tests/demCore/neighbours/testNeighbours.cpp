@@ -36,7 +36,8 @@ std::set<Triplet> bruteForce(const ParticleSet& p, const Domain& d, double extra
 std::set<Triplet> listed(const NeighbourList& l)
 {
     std::set<Triplet> s;
-    for (const auto& q : l.pairs()) s.insert({q.i, q.j, q.image});
+    for (std::size_t k = 0; k < l.pairs().size(); ++k)
+        s.insert({int(l.pairs().i[k]), int(l.pairs().j[k]), int(l.pairs().image[k])});
     return s;
 }
 
@@ -54,8 +55,8 @@ void compare(const ParticleSet& p, const Domain& d, double extra)
     ASSERT_EQ(l1.pairs().size(), l2.pairs().size());
     for (std::size_t k = 0; k < l1.pairs().size(); ++k)
     {
-        EXPECT_EQ(l1.pairs()[k].i, l2.pairs()[k].i);
-        EXPECT_EQ(l1.pairs()[k].j, l2.pairs()[k].j);
+        EXPECT_EQ(l1.pairs().i[k], l2.pairs().i[k]);
+        EXPECT_EQ(l1.pairs().j[k], l2.pairs().j[k]);
     }
     // every pair listed once (no duplicate through two images)
     EXPECT_EQ(listed(l1).size(), l1.pairs().size());

@@ -33,7 +33,8 @@ struct ContactHistory
     Vec3 slide;          //!< tangential (Cundall-Strack) spring [m]
     Vec3 roll;           //!< rolling spring [m]
     double twist = 0;    //!< torsion spring along n [m]
-    std::int8_t bridge = 0; //!< 1 while a liquid bridge exists
+    std::int64_t bridge = 0; //!< 1 while a liquid bridge exists (8 bytes wide like every per-pair
+                             //!< value: the SIMD kernel keeps all its lanes 64-bit)
 };
 
 //- Result of a contact law for one pair: the force on i (j gets its

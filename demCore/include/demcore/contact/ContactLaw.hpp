@@ -65,31 +65,36 @@ public:
     template<bool Tangential, bool RollTorsion, bool Bridge>
     [[gnu::always_inline]] inline ContactForce evaluateAs(const ContactKinematics& c, ContactHistory& h) const
     {
+        // Without rolling/torsion the pipeline is branch-free (both sides of
+        // "touching" are computed and selected), so the engine evaluates it
+        // in SIMD lanes; the result is that of the branches written above.
         ContactForce out;
         double fcap = 0.0;
         if constexpr (Bridge)
         {
-            if (p_.bridge->update(h.bridge, c.overlap))
-            {
-                fcap = p_.bridge->force(-c.overlap, c.rBridge);
-                out.bridge = true;
-                out.interacting = true;
-            }
+            out.bridge = p_.bridge->update(h.bridge, c.overlap);
+            const double willett = p_.bridge->force(-c.overlap, c.rBridge); // evaluated always: no branch
+            fcap = out.bridge ? willett : 0.0;
         }
-        if (c.overlap > 0.0)
+        const bool touching = c.overlap > 0.0;
+        out.interacting = touching || out.bridge;
+        const double fn = p_.normal.force(c);
+        const double fnet = touching ? fn - fcap : -fcap; // -fcap = 0 without a bridge
+        out.force = fnet*c.n;
+        if constexpr (Tangential)
         {
-            out.interacting = true;
-            const double fn = p_.normal.force(c);
-            out.force = (fn - fcap)*c.n;
-            if constexpr (Tangential)
-            {
-                const Vec3 ft = p_.tangential->force(c, fn, h.slide);
-                out.force += ft;
-                const Vec3 nxft = cross(c.n, ft);
-                out.torqueI = -c.leverI*nxft;
-                out.torqueJ = -c.leverJ*nxft;
-            }
-            if constexpr (RollTorsion)
+            Vec3 spring = h.slide;
+            const Vec3 ft = p_.tangential->force(c, fn, spring);
+            h.slide = Vec3{touching ? spring.x : 0.0, touching ? spring.y : 0.0, touching ? spring.z : 0.0};
+            const Vec3 ftOn{touching ? ft.x : 0.0, touching ? ft.y : 0.0, touching ? ft.z : 0.0};
+            out.force += ftOn;
+            const Vec3 nxft = cross(c.n, ftOn);
+            out.torqueI = -c.leverI*nxft;
+            out.torqueJ = -c.leverJ*nxft;
+        }
+        if constexpr (RollTorsion)
+        {
+            if (touching)
             {
                 if (p_.rolling)
                 {
@@ -104,12 +109,7 @@ public:
                     out.torqueJ -= m;
                 }
             }
-        }
-        else
-        {
-            if constexpr (Tangential) h.slide = Vec3{};
-            if constexpr (RollTorsion) { h.roll = Vec3{}; h.twist = 0.0; }
-            if constexpr (Bridge) { if (out.bridge) out.force = -fcap*c.n; }
+            else { h.roll = Vec3{}; h.twist = 0.0; }
         }
         return out;
     }

@@ -31,12 +31,12 @@ public:
     //  loss, second order in the rotation, is left: at most 1e-10 per step.
     static void project(Vec3& spring, const Vec3& n)
     {
+        // branch-free (selects, not jumps): the engine's kernel runs it in SIMD lanes
         const double d = dot(spring, n);
-        if (d == 0.0) return;
         const double s2 = norm2(spring);
-        spring -= d*n;
         const double p2 = s2 - d*d; // |spring|^2 after the projection
-        if (d*d > 2e-10*s2 && p2 > 0.0) spring *= std::sqrt(s2/p2);
+        const double scale = (d*d > 2e-10*s2 && p2 > 0.0) ? std::sqrt(s2/p2) : 1.0;
+        spring = scale*(spring - d*n);
     }
 
     //- Update the spring and return f_t on i [N]
@@ -44,14 +44,13 @@ public:
     {
         project(spring, c.n);
         spring += c.dt*c.vt;
-        Vec3 ft = -kt_*spring - gammat_*c.vt;
+        const Vec3 trial = -kt_*spring - gammat_*c.vt;
         const double fmax = mu_*(normalForce > 0.0 ? normalForce : 0.0);
-        const double ft2 = norm2(ft);
-        if (ft2 > fmax*fmax)
-        {
-            ft *= (ft2 > 0.0 ? fmax/std::sqrt(ft2) : 0.0);
-            spring = negInvKt_*(ft + gammat_*c.vt); // 0 when k_t = 0
-        }
+        const double ft2 = norm2(trial);
+        const bool sliding = ft2 > fmax*fmax; // then ft2 > 0
+        const Vec3 ft = (sliding ? fmax/std::sqrt(ft2) : 1.0)*trial;
+        const Vec3 slid = negInvKt_*(ft + gammat_*c.vt); // 0 when k_t = 0
+        spring = Vec3{sliding ? slid.x : spring.x, sliding ? slid.y : spring.y, sliding ? slid.z : spring.z};
         return ft;
     }
 

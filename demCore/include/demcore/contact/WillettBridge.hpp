@@ -29,20 +29,21 @@ public:
     double ruptureDistance() const { return rupture_; }
 
     //- Update the bridge flag from the overlap; true while it acts
-    bool update(std::int8_t& bridge, double overlap) const
+    bool update(std::int64_t& bridge, double overlap) const
     {
-        if (overlap >= 0.0) bridge = 1;
-        else if (-overlap > rupture_) bridge = 0;
+        // both tests evaluated (no branch: the engine runs this in SIMD lanes)
+        const bool formed = overlap >= 0.0;
+        const bool ruptured = -overlap > rupture_;
+        bridge = std::int64_t(formed | (!ruptured & (bridge != 0)));
         return bridge != 0;
     }
 
     //- Magnitude of the attractive force [N] at surface separation s, radius R
     double force(double separation, double radius) const
     {
-        const double fmax = fmaxPerRadius_*radius;
-        if (separation <= 0.0) return fmax;
-        const double S = separation*std::sqrt(radius*invVolume_);
-        return fmax/(1.0 + 1.05*S + 2.5*S*S);
+        // branch-free: S = 0 (the maximum, exactly) for s <= 0
+        const double S = (separation > 0.0 ? separation : 0.0)*std::sqrt(radius*invVolume_);
+        return fmaxPerRadius_*radius/(1.0 + 1.05*S + 2.5*S*S);
     }
 
     std::string describe() const;

@@ -8,10 +8,12 @@
 // the frame of its first particle i and is carried over from the previous
 // list by key (i, j), so a pair that starts interacting across a face after a
 // wrap keeps its spring. Wall candidates are listed the same way.
+// The pairs are kept in a PairTable (structure of arrays, for the kernel).
 // The build is deterministic and independent of the thread count: each
 // thread scans a contiguous range of i and the parts are joined in order.
 #include "demcore/contact/ContactKinematics.hpp"
 #include "demcore/geometry/Domain.hpp"
+#include "demcore/neighbours/PairTable.hpp"
 #include "demcore/particles/ParticleSet.hpp"
 #include <cstdint>
 #include <vector>
@@ -22,13 +24,7 @@ namespace demcore
 class NeighbourList
 {
 public:
-    struct Pair
-    {
-        std::int32_t i, j;
-        std::int32_t image;
-        ContactHistory h;
-        double rBridge = 0.0; //!< cached 2 R_i R_j/(R_i + R_j) (0: not yet computed)
-    };
+    using Pair = PairTable::Pair;
     struct WallPair
     {
         std::int32_t i, wall;
@@ -36,9 +32,14 @@ public:
     };
 
     //- Build from the particles (already wrapped). extraRange: the largest
-    //  surface separation at which a pair is listed (interaction range plus
-    //  skin). Histories of the current lists are carried over.
-    void build(const ParticleSet& p, const Domain& d, double extraRange, int threads);
+    //  surface separation at which a pair is listed (the skin: a pair
+    //  farther apart cannot touch before the next build); bridgedRange: the
+    //  larger one up to which a pair whose history holds a liquid bridge is
+    //  listed (rupture distance plus skin; only such a pair acts beyond
+    //  contact, a bridge forming only on contact). Wall candidates use the
+    //  larger of the two. Histories of the current lists are carried over.
+    void build(const ParticleSet& p, const Domain& d, double extraRange, int threads,
+               double bridgedRange = 0.0);
 
     //- Replace the lists (restart): histories taken over at the next build
     void restore(std::vector<Pair> pairs, std::vector<WallPair> wallPairs, std::size_t nParticles);
@@ -48,8 +49,8 @@ public:
     //- Largest squared displacement of a particle since the last build
     double maxDisplacement2(const ParticleSet& p, int threads) const;
 
-    std::vector<Pair>& pairs() { return pairs_; }
-    const std::vector<Pair>& pairs() const { return pairs_; }
+    PairTable& pairs() { return pairs_; }
+    const PairTable& pairs() const { return pairs_; }
     std::vector<WallPair>& wallPairs() { return walls_; }
     const std::vector<WallPair>& wallPairs() const { return walls_; }
 
@@ -70,7 +71,7 @@ public:
 private:
     void index(std::size_t n);
 
-    std::vector<Pair> pairs_;
+    PairTable pairs_;
     std::vector<WallPair> walls_;
     std::vector<std::size_t> iStart_, jStart_, wStart_;
     std::vector<std::int32_t> jList_;

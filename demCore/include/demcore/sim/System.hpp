@@ -9,14 +9,17 @@
 //    faces, rotate the histories of wrapped particles, search]
 //   F, T <- contact forces + m g
 //   v += dt/2 F/m, w += dt/2 T/I
-// Forces are computed in parallel over particles i: each thread evaluates the
-// pairs whose first particle is i (contiguous in the list), sums their force
-// and torque on i at once and keeps one record per pair; a second pass adds
-// the records to the second particles j, in a fixed order. No data race, and
-// the result is the same bit for bit for any thread count.
+// Forces: each thread takes a contiguous range of particles and walks it in
+// blocks: the pair kernel (PairKernel.hpp, SIMD) writes one record per pair
+// whose first particle is in the block, then each particle of the block sums
+// in a fixed order its gravity, the records where it is first, its wall
+// contacts and the records where it is second, and takes its half-kick
+// (particles with a pair from another thread's range wait for a barrier).
+// No data race, and the result is the same bit for bit for any thread count.
 #include "demcore/contact/ContactLaw.hpp"
 #include "demcore/geometry/Domain.hpp"
 #include "demcore/neighbours/NeighbourList.hpp"
+#include "demcore/sim/PairKernel.hpp"
 #include "demcore/particles/ParticleSet.hpp"
 #include <cstdint>
 #include <memory>
@@ -37,11 +40,10 @@ public:
         int threads = 1;
     };
 
-    //- Force record of one listed pair (in i's frame)
+    //- Force record of one wall pair
     struct PairForce
     {
-        Vec3 f, tj;   //!< force on i, torque on j (i's torque is summed directly)
-        std::int32_t image = 0; //!< the pair's image (copied for the gather)
+        Vec3 f, tj;   //!< force on i, torque on j (0 for a wall)
         std::int8_t flags = 0;  //!< bit 0: interacting, bit 1: bridge
     };
 
@@ -62,7 +64,8 @@ public:
     const ContactLaw& wallLaw() const { return wallLaw_; }
     NeighbourList& neighbours() { return list_; }
     const NeighbourList& neighbours() const { return list_; }
-    const std::vector<PairForce>& pairForces() const { return pf_; }
+    //- Records of the particle pairs, indexed like neighbours().pairs()
+    const PairRecords& pairRecords() const { return records_; }
     const std::vector<PairForce>& wallForces() const { return wf_; }
     Settings& settings() { return s_; }
     const Settings& settings() const { return s_; }
@@ -83,12 +86,23 @@ public:
     {
         return domain_->images()[q.image].apply(p_.x[q.j]);
     }
+    //- The same for listed pair k
+    Vec3 imagePosition(std::size_t k) const
+    {
+        return domain_->images()[list_.pairs().image[k]].apply(p_.x[list_.pairs().j[k]]);
+    }
 
 private:
     //- Forces and torques of the current state; kick: also the second
     //  half-kick of velocity Verlet, fused into the per-particle pass
     void computeForces(bool kick);
-    template<bool Tangential, bool RollTorsion, bool Bridge> void computeForcesAs(bool kick);
+    template<bool Tangential, bool RollTorsion, bool Bridge> void forcesAs(bool kick);
+    //- Force and torque on particle i: gravity + its pair records + its
+    //  walls; with kick, its second half-kick
+    void sumParticle(std::size_t i, bool kick);
+    //- Particles per block of the fused kernel-and-sum pass (a block's
+    //  records, ~4 pairs per particle, stay in the L2 cache until summed)
+    static constexpr std::size_t sumBlock = 256;
     void rebuild();
 
     ParticleSet p_;
@@ -96,7 +110,9 @@ private:
     ContactLaw law_, wallLaw_;
     Settings s_;
     NeighbourList list_;
-    std::vector<PairForce> pf_, wf_;
+    ImageTable imageTable_;
+    PairRecords records_;
+    std::vector<PairForce> wf_;
     double time_ = 0.0;
     std::int64_t step_ = 0;
     bool forceRebuild_ = true;
