@@ -73,21 +73,28 @@ void System::computeForces(bool kick)
     if (records_.size() != list_.pairs().size()) records_.reset(list_.pairs().size());
     wf_.resize(list_.wallPairs().size());
     const bool t = law_.hasTangential(), r = law_.hasRollingOrTorsion(), b = law_.adhesive();
-    if (b)
+    if (imageTable_.rotating) forcesFor<true>(kick, t, r, b);
+    else forcesFor<false>(kick, t, r, b);
+}
+
+template<bool Rotating>
+void System::forcesFor(bool kick, bool tangential, bool rollTorsion, bool bridge)
+{
+    if (bridge)
     {
-        if (r) forcesAs<true, true, true>(kick);
-        else if (t) forcesAs<true, false, true>(kick);
-        else forcesAs<false, false, true>(kick);
+        if (rollTorsion) forcesAs<true, true, true, Rotating>(kick);
+        else if (tangential) forcesAs<true, false, true, Rotating>(kick);
+        else forcesAs<false, false, true, Rotating>(kick);
     }
     else
     {
-        if (r) forcesAs<true, true, false>(kick);
-        else if (t) forcesAs<true, false, false>(kick);
-        else forcesAs<false, false, false>(kick);
+        if (rollTorsion) forcesAs<true, true, false, Rotating>(kick);
+        else if (tangential) forcesAs<true, false, false, Rotating>(kick);
+        else forcesAs<false, false, false, Rotating>(kick);
     }
 }
 
-template<bool Tangential, bool RollTorsion, bool Bridge>
+template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating>
 void System::forcesAs(bool kick)
 {
     const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
@@ -119,7 +126,7 @@ void System::forcesAs(bool kick)
         for (std::size_t b = begin; b < end; b += sumBlock)
         {
             const std::size_t e = std::min(end, b + sumBlock);
-            evaluatePairs<Tangential, RollTorsion, Bridge>(law_, in, imageTable_, list_.pairs(), records_,
+            evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(), records_,
                                                            list_.firstBegin(b), list_.firstBegin(e));
             for (std::size_t i = b; i < e; ++i)
             {
@@ -139,8 +146,8 @@ void System::sumParticle(std::size_t i, bool kick)
     Vec3* torque = p_.t.data();
     if (p_.kind[i] != Free) { force[i] = Vec3{}; torque[i] = Vec3{}; return; }
     const PairRecords& rec = records_;
-    // the order of the sums is fixed: gravity, pairs where i is first,
-    // walls, pairs where i is second
+    // the order of the sums is fixed: (gravity, pairs where i is first,
+    // walls) + (pairs where i is second), two independent chains of adds
     Vec3 F = p_.mass[i]*s_.gravity, T;
     const std::size_t kEnd = list_.firstBegin(i + 1);
     for (std::size_t k = list_.firstBegin(i); k < kEnd; ++k)
@@ -183,12 +190,15 @@ void System::sumParticle(std::size_t i, bool kick)
     }
     const std::int32_t* jl = list_.secondPairs().data();
     const std::size_t sEnd = list_.secondBegin(i + 1);
+    Vec3 Fj, Tj;
     for (std::size_t s = list_.secondBegin(i); s < sEnd; ++s)
     {
         const std::size_t k = std::size_t(jl[s]);
-        F += rec.forceOnJ(k);
-        T += rec.torqueOnJ(k);
+        Fj += rec.forceOnJ(k);
+        Tj += rec.torqueOnJ(k);
     }
+    F += Fj;
+    T += Tj;
     force[i] = F;
     torque[i] = T;
     if (kick)

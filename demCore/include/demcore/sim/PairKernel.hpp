@@ -78,6 +78,7 @@ struct PairRecords
 struct ImageTable
 {
     std::vector<double> c, s, tx, ty, tz;
+    bool rotating = false; //!< some image rotates (the wedge); else translations only (the box)
 
     explicit ImageTable(const std::vector<Image>& images = {})
     {
@@ -85,6 +86,7 @@ struct ImageTable
         {
             c.push_back(m.c); s.push_back(m.s);
             tx.push_back(m.t.x); ty.push_back(m.t.y); tz.push_back(m.t.z);
+            rotating = rotating || !m.pureTranslation();
         }
     }
 };
@@ -101,8 +103,9 @@ struct PairKernelInput
 
 //- Evaluate pairs [begin, end): update their histories, write their records.
 //  law is taken by value: a private copy the compiler can keep in registers
-//  (no store of the loop can alias it).
-template<bool Tangential, bool RollTorsion, bool Bridge>
+//  (no store of the loop can alias it). Rotating: the images may rotate
+//  (false: translations only, and the rotation is left out of the loop).
+template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating>
 void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTable& images,
                    PairTable& pairs, PairRecords& out, std::size_t begin, std::size_t end)
 {
@@ -143,11 +146,16 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
         const std::int64_t i = I[k], j = J[k], m = M[k];
         // j through its image (component loads: no aggregate copies, which
         // the vectoriser refuses)
-        const double c = imC[m], s = imS[m];
+        const double c = Rotating ? imC[m] : 1.0, s = Rotating ? imS[m] : 0.0;
         const double xjx = x[j].x, xjy = x[j].y, vjx = v[j].x, vjy = v[j].y, wjx = w[j].x, wjy = w[j].y;
-        const Vec3 xj{c*xjx - s*xjy + imTx[m], s*xjx + c*xjy + imTy[m], x[j].z + imTz[m]};
-        const Vec3 vj{c*vjx - s*vjy, s*vjx + c*vjy, v[j].z};
-        const Vec3 wj{c*wjx - s*wjy, s*wjx + c*wjy, w[j].z};
+        Vec3 xj{xjx + imTx[m], xjy + imTy[m], x[j].z + imTz[m]};
+        Vec3 vj{vjx, vjy, v[j].z}, wj{wjx, wjy, w[j].z};
+        if constexpr (Rotating)
+        {
+            xj = Vec3{c*xjx - s*xjy + imTx[m], s*xjx + c*xjy + imTy[m], x[j].z + imTz[m]};
+            vj = Vec3{c*vjx - s*vjy, s*vjx + c*vjy, v[j].z};
+            wj = Vec3{c*wjx - s*wjy, s*wjx + c*wjy, w[j].z};
+        }
         const Vec3 xi{x[i].x, x[i].y, x[i].z}, vi{v[i].x, v[i].y, v[i].z}, wi{w[i].x, w[i].y, w[i].z};
         const double Ri = R[i], Rj = R[j];
 
@@ -210,11 +218,11 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
         const double fjx = acts ? f.force.x : 0.0, fjy = acts ? f.force.y : 0.0;
         const double tjx = acts ? f.torqueJ.x : 0.0, tjy = acts ? f.torqueJ.y : 0.0;
         double* line = jSide + PairRecords::lineSize*k;
-        line[0] = -(c*fjx + s*fjy);
-        line[1] = -(c*fjy - s*fjx);
+        line[0] = Rotating ? -(c*fjx + s*fjy) : -fjx;
+        line[1] = Rotating ? -(c*fjy - s*fjx) : -fjy;
         line[2] = acts ? -f.force.z : 0.0;
-        line[3] = c*tjx + s*tjy;
-        line[4] = c*tjy - s*tjx;
+        line[3] = Rotating ? c*tjx + s*tjy : tjx;
+        line[4] = Rotating ? c*tjy - s*tjx : tjy;
         line[5] = acts ? f.torqueJ.z : 0.0;
         line[6] = 0.0;
         line[7] = 0.0;

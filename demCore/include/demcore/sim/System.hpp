@@ -96,7 +96,8 @@ private:
     //- Forces and torques of the current state; kick: also the second
     //  half-kick of velocity Verlet, fused into the per-particle pass
     void computeForces(bool kick);
-    template<bool Tangential, bool RollTorsion, bool Bridge> void forcesAs(bool kick);
+    template<bool Rotating> void forcesFor(bool kick, bool tangential, bool rollTorsion, bool bridge);
+    template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating> void forcesAs(bool kick);
     //- Force and torque on particle i: gravity + its pair records + its
     //  walls; with kick, its second half-kick
     void sumParticle(std::size_t i, bool kick);
