@@ -99,6 +99,9 @@ void System::forcesAs(bool kick)
 {
     const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
     const std::size_t n = p_.size();
+    waits_.resize(n);
+    jForce_.resize(n);
+    jTorque_.resize(n);
     const std::int64_t* first = list_.pairs().i.data();
     const std::int32_t* second = list_.secondPairs().data();
     #pragma omp parallel num_threads(s_.threads)
@@ -122,25 +125,46 @@ void System::forcesAs(bool kick)
         // below begin) waits for the barrier. Such a particle is also the only
         // kind another thread's kernel reads, so no velocity is kicked before
         // every pair has read it. The sums do not depend on when they run.
+        // The j side of a particle that does not wait is accumulated as the
+        // block's pairs come (ascending pair index: the order in which the
+        // waiting ones read their records), into a small array that stays
+        // in cache, instead of reading one scattered record line per pair.
         std::vector<std::size_t> deferred;
+        for (std::size_t i = begin; i < end; ++i)
+        {
+            const std::size_t s0 = list_.secondBegin(i);
+            waits_[i] = s0 < list_.secondBegin(i + 1) && std::size_t(first[second[s0]]) < begin;
+            jForce_[i] = Vec3{};
+            jTorque_[i] = Vec3{};
+        }
+        const std::int64_t* J = list_.pairs().j.data();
+        const double* jSide = records_.jSide.data();
         for (std::size_t b = begin; b < end; b += sumBlock)
         {
             const std::size_t e = std::min(end, b + sumBlock);
+            const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
             evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(), records_,
-                                                           list_.firstBegin(b), list_.firstBegin(e));
+                                                                     kb, ke);
+            for (std::size_t k = kb; k < ke; ++k)
+            {
+                const std::size_t j = std::size_t(J[k]);
+                if (j >= end || waits_[j]) continue;
+                const double* line = jSide + PairRecords::lineSize*k;
+                jForce_[j] += Vec3{line[0], line[1], line[2]};
+                jTorque_[j] += Vec3{line[3], line[4], line[5]};
+            }
             for (std::size_t i = b; i < e; ++i)
             {
-                const std::size_t s0 = list_.secondBegin(i);
-                if (s0 < list_.secondBegin(i + 1) && std::size_t(first[second[s0]]) < begin) deferred.push_back(i);
-                else sumParticle(i, kick);
+                if (waits_[i]) deferred.push_back(i);
+                else sumParticle(i, kick, true);
             }
         }
         #pragma omp barrier
-        for (const std::size_t i : deferred) sumParticle(i, kick);
+        for (const std::size_t i : deferred) sumParticle(i, kick, false);
     }
 }
 
-void System::sumParticle(std::size_t i, bool kick)
+void System::sumParticle(std::size_t i, bool kick, bool accumulated)
 {
     Vec3* force = p_.f.data();
     Vec3* torque = p_.t.data();
@@ -188,14 +212,17 @@ void System::sumParticle(std::size_t i, bool kick)
         F += cf.force;
         T += cf.torqueI;
     }
-    const std::int32_t* jl = list_.secondPairs().data();
-    const std::size_t sEnd = list_.secondBegin(i + 1);
-    Vec3 Fj, Tj;
-    for (std::size_t s = list_.secondBegin(i); s < sEnd; ++s)
+    Vec3 Fj = jForce_[i], Tj = jTorque_[i];
+    if (!accumulated)
     {
-        const std::size_t k = std::size_t(jl[s]);
-        Fj += rec.forceOnJ(k);
-        Tj += rec.torqueOnJ(k);
+        const std::int32_t* jl = list_.secondPairs().data();
+        const std::size_t sEnd = list_.secondBegin(i + 1);
+        for (std::size_t s = list_.secondBegin(i); s < sEnd; ++s)
+        {
+            const std::size_t k = std::size_t(jl[s]);
+            Fj += rec.forceOnJ(k);
+            Tj += rec.torqueOnJ(k);
+        }
     }
     F += Fj;
     T += Tj;

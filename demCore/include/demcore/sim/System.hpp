@@ -99,8 +99,9 @@ private:
     template<bool Rotating> void forcesFor(bool kick, bool tangential, bool rollTorsion, bool bridge);
     template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating> void forcesAs(bool kick);
     //- Force and torque on particle i: gravity + its pair records + its
-    //  walls; with kick, its second half-kick
-    void sumParticle(std::size_t i, bool kick);
+    //  walls; with kick, its second half-kick. accumulated: the j side is
+    //  in jForce_/jTorque_ (else it is read from the records)
+    void sumParticle(std::size_t i, bool kick, bool accumulated);
     //- Particles per block of the fused kernel-and-sum pass (a block's
     //  records, ~4 pairs per particle, stay in the L2 cache until summed)
     static constexpr std::size_t sumBlock = 256;
@@ -112,6 +113,8 @@ private:
     Settings s_;
     NeighbourList list_;
     ImageTable imageTable_;
+    std::vector<std::int8_t> waits_;   //!< particle waits for the barrier (pairs from another thread)
+    std::vector<Vec3> jForce_, jTorque_; //!< j-side sums of the particles that do not wait
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
