@@ -29,8 +29,12 @@
 #include "demcore/neighbours/PairTable.hpp"
 #include "rheologyCore.H"
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <new>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <vector>
 
 namespace demcore
@@ -101,6 +105,42 @@ struct PairKernelInput
     double dt;
 };
 
+//- Copy the vectors a[idx[l]], l < n, into three component arrays. With
+//  AVX-512 eight at a time: eight masked 256-bit loads (x, y, z; the fourth
+//  lane masked off, so nothing past an element is read) transposed into
+//  three registers, 19 instructions where GCC's element-by-element gather
+//  takes about 48 (it does not see that x, y, z lie side by side).
+inline void stageVec3(const Vec3* a, const std::int64_t* idx, std::size_t n, double* ox, double* oy, double* oz)
+{
+    std::size_t l = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    const __m512i pickXY = _mm512_set_epi64(13, 9, 5, 1, 12, 8, 4, 0);
+    const __m512i pickZ = _mm512_set_epi64(15, 11, 7, 3, 14, 10, 6, 2);
+    const double* base = &a[0].x;
+    for (; l + 8 <= n; l += 8)
+    {
+        __m256d r[8];
+        for (int q = 0; q < 8; ++q) r[q] = _mm256_maskz_loadu_pd(0x7, base + 3*idx[l + q]);
+        const __m512d r01 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[1], 1);
+        const __m512d r23 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[3], 1);
+        const __m512d r45 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[4]), r[5], 1);
+        const __m512d r67 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[6]), r[7], 1);
+        const __m512d xy0 = _mm512_permutex2var_pd(r01, pickXY, r23); // x0..x3 y0..y3
+        const __m512d xy1 = _mm512_permutex2var_pd(r45, pickXY, r67); // x4..x7 y4..y7
+        const __m512d z0 = _mm512_permutex2var_pd(r01, pickZ, r23);   // z0..z3 -
+        const __m512d z1 = _mm512_permutex2var_pd(r45, pickZ, r67);   // z4..z7 -
+        _mm512_storeu_pd(ox + l, _mm512_shuffle_f64x2(xy0, xy1, 0x44));
+        _mm512_storeu_pd(oy + l, _mm512_shuffle_f64x2(xy0, xy1, 0xEE));
+        _mm512_storeu_pd(oz + l, _mm512_shuffle_f64x2(z0, z1, 0x44));
+    }
+#endif
+    for (; l < n; ++l)
+    {
+        const Vec3& e = a[idx[l]];
+        ox[l] = e.x; oy[l] = e.y; oz[l] = e.z;
+    }
+}
+
 //- Evaluate pairs [begin, end): update their histories, write their records.
 //  law is taken by value: a private copy the compiler can keep in registers
 //  (no store of the loop can alias it). Rotating: the images may rotate
@@ -140,23 +180,37 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
     std::int64_t* flags = out.flags.data();
     double* jSide = out.jSide.data();
 
-    #pragma GCC ivdep
-    for (std::size_t k = begin; k < end; ++k)
+    // Per chunk of pairs: the particles' vectors staged into component
+    // arrays (stageVec3), then one vectorised loop over the chunk.
+    constexpr std::size_t chunk = 128;
+    alignas(64) double xix[chunk], xiy[chunk], xiz[chunk], vix[chunk], viy[chunk], viz[chunk];
+    alignas(64) double wix[chunk], wiy[chunk], wiz[chunk], xjx[chunk], xjy[chunk], xjz[chunk];
+    alignas(64) double vjx[chunk], vjy[chunk], vjz[chunk], wjx[chunk], wjy[chunk], wjz[chunk];
+    for (std::size_t k0 = begin; k0 < end; k0 += chunk)
     {
+    const std::size_t nk = std::min(chunk, end - k0);
+    stageVec3(x, I + k0, nk, xix, xiy, xiz);
+    stageVec3(v, I + k0, nk, vix, viy, viz);
+    stageVec3(w, I + k0, nk, wix, wiy, wiz);
+    stageVec3(x, J + k0, nk, xjx, xjy, xjz);
+    stageVec3(v, J + k0, nk, vjx, vjy, vjz);
+    stageVec3(w, J + k0, nk, wjx, wjy, wjz);
+    #pragma GCC ivdep
+    for (std::size_t l = 0; l < nk; ++l)
+    {
+        const std::size_t k = k0 + l;
         const std::int64_t i = I[k], j = J[k], m = M[k];
-        // j through its image (component loads: no aggregate copies, which
-        // the vectoriser refuses)
+        // j through its image
         const double c = Rotating ? imC[m] : 1.0, s = Rotating ? imS[m] : 0.0;
-        const double xjx = x[j].x, xjy = x[j].y, vjx = v[j].x, vjy = v[j].y, wjx = w[j].x, wjy = w[j].y;
-        Vec3 xj{xjx + imTx[m], xjy + imTy[m], x[j].z + imTz[m]};
-        Vec3 vj{vjx, vjy, v[j].z}, wj{wjx, wjy, w[j].z};
+        Vec3 xj{xjx[l] + imTx[m], xjy[l] + imTy[m], xjz[l] + imTz[m]};
+        Vec3 vj{vjx[l], vjy[l], vjz[l]}, wj{wjx[l], wjy[l], wjz[l]};
         if constexpr (Rotating)
         {
-            xj = Vec3{c*xjx - s*xjy + imTx[m], s*xjx + c*xjy + imTy[m], x[j].z + imTz[m]};
-            vj = Vec3{c*vjx - s*vjy, s*vjx + c*vjy, v[j].z};
-            wj = Vec3{c*wjx - s*wjy, s*wjx + c*wjy, w[j].z};
+            xj = Vec3{c*xjx[l] - s*xjy[l] + imTx[m], s*xjx[l] + c*xjy[l] + imTy[m], xjz[l] + imTz[m]};
+            vj = Vec3{c*vjx[l] - s*vjy[l], s*vjx[l] + c*vjy[l], vjz[l]};
+            wj = Vec3{c*wjx[l] - s*wjy[l], s*wjx[l] + c*wjy[l], wjz[l]};
         }
-        const Vec3 xi{x[i].x, x[i].y, x[i].z}, vi{v[i].x, v[i].y, v[i].z}, wi{w[i].x, w[i].y, w[i].z};
+        const Vec3 xi{xix[l], xiy[l], xiz[l]}, vi{vix[l], viy[l], viz[l]}, wi{wix[l], wiy[l], wiz[l]};
         const double Ri = R[i], Rj = R[j];
 
         const Vec3 d = xi - xj;
@@ -226,6 +280,7 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
         line[5] = acts ? f.torqueJ.z : 0.0;
         line[6] = 0.0;
         line[7] = 0.0;
+    }
     }
 }
 
