@@ -45,10 +45,25 @@ target_compile_definitions(demCoreEngine
     PUBLIC DEMCORE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demCoreEngine
     PUBLIC granular::rheologyCore OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
+# The pair kernel (include/demcore/sim/PairKernel.hpp) is written to be
+# vectorised: no errno from sqrt and no trapping floating point let GCC turn
+# its selects into masked SIMD code (neither changes a result: IEEE rounding
+# stays, no fast-math).
 target_compile_options(demCoreEngine PRIVATE -Wall -Wextra -fno-math-errno -fno-trapping-math)
 if(DEMCORE_NATIVE)
     target_compile_options(demCoreEngine PUBLIC -march=native)
-    target_compile_options(demCoreEngine PRIVATE -mprefer-vector-width=512 -mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather)
+    # GCC 12 tunes an AVX-512 AMD EPYC as znver3: 128-bit vectors preferred and
+    # gathers emulated. Full-width vectors and hardware gathers are faster for
+    # the pair kernel (demCore/README.md, "Benchmark"); only where accepted.
+    include(CheckCXXCompilerFlag)
+    check_cxx_compiler_flag(-mprefer-vector-width=512 DEMCORE_HAS_VECTOR_WIDTH)
+    check_cxx_compiler_flag(-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather DEMCORE_HAS_TUNE_GATHER)
+    if(DEMCORE_HAS_VECTOR_WIDTH)
+        target_compile_options(demCoreEngine PRIVATE -mprefer-vector-width=512)
+    endif()
+    if(DEMCORE_HAS_TUNE_GATHER)
+        target_compile_options(demCoreEngine PRIVATE -mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather)
+    endif()
 endif()
 
 # ---- the coarse-graining / fitting / campaign commands (other half) -------

@@ -102,6 +102,7 @@ void System::forcesAs(bool kick)
     waits_.resize(n);
     jForce_.resize(n);
     jTorque_.resize(n);
+    waiting_.resize(std::size_t(std::max(1, s_.threads)));
     const std::int64_t* first = list_.pairs().i.data();
     const std::int32_t* second = list_.secondPairs().data();
     #pragma omp parallel num_threads(s_.threads)
@@ -109,12 +110,14 @@ void System::forcesAs(bool kick)
         // whole blocks per thread: the kernel is then called on the same pair
         // ranges for any thread count, so the same pairs fall in its vector
         // body and its scalar remainder (which may round differently)
-        std::size_t begin = 0, end = n;
+        // The blocks are split so that each thread gets about the same cost,
+        // counted as pairs + particles (the kernel and the sums).
+        std::size_t begin = 0, end = n, t = 0, nt = 1;
 #ifdef _OPENMP
-        const std::size_t blocks = (n + sumBlock - 1)/sumBlock;
-        const std::size_t nt = std::size_t(omp_get_num_threads()), t = std::size_t(omp_get_thread_num());
-        begin = std::min(n, blocks*t/nt*sumBlock);
-        end = std::min(n, blocks*(t + 1)/nt*sumBlock);
+        nt = std::size_t(omp_get_num_threads());
+        t = std::size_t(omp_get_thread_num());
+        begin = blockSplit(t, nt);
+        end = blockSplit(t + 1, nt);
 #endif
         // Blocks of particles: the kernel on the pairs whose first particle
         // is in the block, then the sums of the block's particles while their
@@ -159,9 +162,34 @@ void System::forcesAs(bool kick)
                 else sumParticle(i, kick, true);
             }
         }
+        // the waiting particles, shared out between the threads
+        waiting_[t].swap(deferred);
         #pragma omp barrier
-        for (const std::size_t i : deferred) sumParticle(i, kick, false);
+        // the lists one after the other, each thread an equal share
+        std::size_t total = 0;
+        for (std::size_t q = 0; q < nt; ++q) total += waiting_[q].size();
+        std::size_t q = 0, offset = 0;
+        for (std::size_t a = total*t/nt; a < total*(t + 1)/nt; ++a)
+        {
+            while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
+            sumParticle(waiting_[q][a - offset], kick, false);
+        }
     }
+}
+
+std::size_t System::blockSplit(std::size_t t, std::size_t nt) const
+{
+    // first particle of thread t's range: a block boundary (a multiple of
+    // sumBlock, or n) where the cost pairs + particles reaches t/nt of the total
+    const std::size_t n = p_.size();
+    const double particleCost = 1.0; // a particle's sums cost about as much as one pair
+    if (t == 0) return 0;
+    if (t >= nt) return n;
+    const double total = double(list_.firstBegin(n)) + particleCost*double(n);
+    const double target = total*double(t)/double(nt);
+    std::size_t b = 0;
+    while (b < n && double(list_.firstBegin(b)) + particleCost*double(b) < target) b = std::min(n, b + sumBlock);
+    return b;
 }
 
 void System::sumParticle(std::size_t i, bool kick, bool accumulated)

@@ -121,17 +121,19 @@ inline void stageVec3(const Vec3* a, const std::int64_t* idx, std::size_t n, dou
     {
         __m256d r[8];
         for (int q = 0; q < 8; ++q) r[q] = _mm256_maskz_loadu_pd(0x7, base + 3*idx[l + q]);
-        const __m512d r01 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[1], 1);
-        const __m512d r23 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[3], 1);
-        const __m512d r45 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[4]), r[5], 1);
-        const __m512d r67 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[6]), r[7], 1);
+        // (the maskz forms: the plain ones start from an undefined register,
+        // which GCC 12 reports as maybe-uninitialized)
+        const __m512d r01 = _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, _mm512_setzero_pd(), r[0], 0), r[1], 1);
+        const __m512d r23 = _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, _mm512_setzero_pd(), r[2], 0), r[3], 1);
+        const __m512d r45 = _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, _mm512_setzero_pd(), r[4], 0), r[5], 1);
+        const __m512d r67 = _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, _mm512_setzero_pd(), r[6], 0), r[7], 1);
         const __m512d xy0 = _mm512_permutex2var_pd(r01, pickXY, r23); // x0..x3 y0..y3
         const __m512d xy1 = _mm512_permutex2var_pd(r45, pickXY, r67); // x4..x7 y4..y7
         const __m512d z0 = _mm512_permutex2var_pd(r01, pickZ, r23);   // z0..z3 -
         const __m512d z1 = _mm512_permutex2var_pd(r45, pickZ, r67);   // z4..z7 -
-        _mm512_storeu_pd(ox + l, _mm512_shuffle_f64x2(xy0, xy1, 0x44));
-        _mm512_storeu_pd(oy + l, _mm512_shuffle_f64x2(xy0, xy1, 0xEE));
-        _mm512_storeu_pd(oz + l, _mm512_shuffle_f64x2(z0, z1, 0x44));
+        _mm512_storeu_pd(ox + l, _mm512_maskz_shuffle_f64x2(0xFF, xy0, xy1, 0x44));
+        _mm512_storeu_pd(oy + l, _mm512_maskz_shuffle_f64x2(0xFF, xy0, xy1, 0xEE));
+        _mm512_storeu_pd(oz + l, _mm512_maskz_shuffle_f64x2(0xFF, z0, z1, 0x44));
     }
 #endif
     for (; l < n; ++l)

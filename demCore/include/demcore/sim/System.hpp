@@ -102,6 +102,8 @@ private:
     //  walls; with kick, its second half-kick. accumulated: the j side is
     //  in jForce_/jTorque_ (else it is read from the records)
     void sumParticle(std::size_t i, bool kick, bool accumulated);
+    //- First particle of thread t's range of whole blocks (of nt threads)
+    std::size_t blockSplit(std::size_t t, std::size_t nt) const;
     //- Particles per block of the fused kernel-and-sum pass (a block's
     //  records, ~4 pairs per particle, stay in the L2 cache until summed)
     static constexpr std::size_t sumBlock = 256;
@@ -115,6 +117,7 @@ private:
     ImageTable imageTable_;
     std::vector<std::int8_t> waits_;   //!< particle waits for the barrier (pairs from another thread)
     std::vector<Vec3> jForce_, jTorque_; //!< j-side sums of the particles that do not wait
+    std::vector<std::vector<std::size_t>> waiting_; //!< per thread: its particles that wait
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
