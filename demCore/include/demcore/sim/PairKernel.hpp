@@ -78,10 +78,12 @@ struct PairRecords
     Vec3 torqueOnJ(std::size_t k) const { const double* l = &jSide[lineSize*k]; return {l[3], l[4], l[5]}; }
 };
 
-//- The periodic images as arrays (gathered by image index in the kernel)
+//- The periodic images: rotation as arrays (gathered by image index in the
+//  kernel), translation as vectors (staged by image index)
 struct ImageTable
 {
-    std::vector<double> c, s, tx, ty, tz;
+    std::vector<double> c, s;
+    std::vector<Vec3> shift; //!< t as vectors (staged like the particles' vectors)
     bool rotating = false; //!< some image rotates (the wedge); else translations only (the box)
 
     explicit ImageTable(const std::vector<Image>& images = {})
@@ -89,7 +91,7 @@ struct ImageTable
         for (const Image& m : images)
         {
             c.push_back(m.c); s.push_back(m.s);
-            tx.push_back(m.t.x); ty.push_back(m.t.y); tz.push_back(m.t.z);
+            shift.push_back(m.t);
             rotating = rotating || !m.pureTranslation();
         }
     }
@@ -159,9 +161,6 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
     const double* R = in.radius;
     const double* imC = images.c.data();
     const double* imS = images.s.data();
-    const double* imTx = images.tx.data();
-    const double* imTy = images.ty.data();
-    const double* imTz = images.tz.data();
     const std::int64_t* I = pairs.i.data();
     const std::int64_t* J = pairs.j.data();
     const std::int64_t* M = pairs.image.data();
@@ -188,6 +187,7 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
     alignas(64) double xix[chunk], xiy[chunk], xiz[chunk], vix[chunk], viy[chunk], viz[chunk];
     alignas(64) double wix[chunk], wiy[chunk], wiz[chunk], xjx[chunk], xjy[chunk], xjz[chunk];
     alignas(64) double vjx[chunk], vjy[chunk], vjz[chunk], wjx[chunk], wjy[chunk], wjz[chunk];
+    alignas(64) double shx[chunk], shy[chunk], shz[chunk];
     for (std::size_t k0 = begin; k0 < end; k0 += chunk)
     {
     const std::size_t nk = std::min(chunk, end - k0);
@@ -197,6 +197,7 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
     stageVec3(x, J + k0, nk, xjx, xjy, xjz);
     stageVec3(v, J + k0, nk, vjx, vjy, vjz);
     stageVec3(w, J + k0, nk, wjx, wjy, wjz);
+    stageVec3(images.shift.data(), M + k0, nk, shx, shy, shz);
     #pragma GCC ivdep
     for (std::size_t l = 0; l < nk; ++l)
     {
@@ -204,11 +205,11 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
         const std::int64_t i = I[k], j = J[k], m = M[k];
         // j through its image
         const double c = Rotating ? imC[m] : 1.0, s = Rotating ? imS[m] : 0.0;
-        Vec3 xj{xjx[l] + imTx[m], xjy[l] + imTy[m], xjz[l] + imTz[m]};
+        Vec3 xj{xjx[l] + shx[l], xjy[l] + shy[l], xjz[l] + shz[l]};
         Vec3 vj{vjx[l], vjy[l], vjz[l]}, wj{wjx[l], wjy[l], wjz[l]};
         if constexpr (Rotating)
         {
-            xj = Vec3{c*xjx[l] - s*xjy[l] + imTx[m], s*xjx[l] + c*xjy[l] + imTy[m], xjz[l] + imTz[m]};
+            xj = Vec3{c*xjx[l] - s*xjy[l] + shx[l], s*xjx[l] + c*xjy[l] + shy[l], xjz[l] + shz[l]};
             vj = Vec3{c*vjx[l] - s*vjy[l], s*vjx[l] + c*vjy[l], vjz[l]};
             wj = Vec3{c*wjx[l] - s*wjy[l], s*wjx[l] + c*wjy[l], wjz[l]};
         }
