@@ -102,7 +102,9 @@ void System::forcesAs(bool kick)
     waits_.resize(n);
     jForce_.resize(n);
     jTorque_.resize(n);
-    waiting_.resize(std::size_t(std::max(1, s_.threads)));
+    const std::size_t nt = std::size_t(std::max(1, s_.threads));
+    waiting_.resize(nt);
+    balanceThreads(nt);
     const std::int64_t* first = list_.pairs().i.data();
     const std::int32_t* second = list_.secondPairs().data();
     #pragma omp parallel num_threads(s_.threads)
@@ -116,8 +118,9 @@ void System::forcesAs(bool kick)
 #ifdef _OPENMP
         nt = std::size_t(omp_get_num_threads());
         t = std::size_t(omp_get_thread_num());
-        begin = blockSplit(t, nt);
-        end = blockSplit(t + 1, nt);
+        begin = splits_[t];
+        end = splits_[t + 1];
+        const double loopStart = omp_get_wtime();
 #endif
         // Blocks of particles: the kernel on the pairs whose first particle
         // is in the block, then the sums of the block's particles while their
@@ -164,6 +167,9 @@ void System::forcesAs(bool kick)
         }
         // the waiting particles, shared out between the threads
         waiting_[t].swap(deferred);
+#ifdef _OPENMP
+        loopTime_[t] = omp_get_wtime() - loopStart;
+#endif
         #pragma omp barrier
         // the lists one after the other, each thread an equal share
         std::size_t total = 0;
@@ -174,6 +180,31 @@ void System::forcesAs(bool kick)
             while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
             sumParticle(waiting_[q][a - offset], kick, false);
         }
+    }
+}
+
+void System::balanceThreads(std::size_t nt)
+{
+    // Thread ranges: whole blocks. A fresh list (or thread count) starts
+    // from the cost split; then each step moves a boundary by one block
+    // towards the thread that finished its block loop earlier (the particles
+    // a thread leaves for after the barrier make a cost model miss). Only
+    // the timing depends on this: no result does.
+    const std::size_t n = p_.size();
+    if (splits_.size() != nt + 1 || splitsBuild_ != list_.builds() || splits_.back() != n)
+    {
+        splits_.resize(nt + 1);
+        for (std::size_t t = 0; t <= nt; ++t) splits_[t] = blockSplit(t, nt);
+        loopTime_.assign(nt, 0.0);
+        splitsBuild_ = list_.builds();
+        return;
+    }
+    for (std::size_t t = 1; t < nt; ++t)
+    {
+        if (loopTime_[t - 1] > 1.02*loopTime_[t] && splits_[t] >= splits_[t - 1] + 2*sumBlock)
+            splits_[t] -= sumBlock;
+        else if (loopTime_[t] > 1.02*loopTime_[t - 1] && splits_[t] + 2*sumBlock <= splits_[t + 1])
+            splits_[t] += sumBlock;
     }
 }
 

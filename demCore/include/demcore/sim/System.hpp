@@ -104,6 +104,8 @@ private:
     void sumParticle(std::size_t i, bool kick, bool accumulated);
     //- First particle of thread t's range of whole blocks (of nt threads)
     std::size_t blockSplit(std::size_t t, std::size_t nt) const;
+    //- Thread ranges for this step (splits_), balanced on the last step's times
+    void balanceThreads(std::size_t nt);
     //- Particles per block of the fused kernel-and-sum pass (a block's
     //  records, ~4 pairs per particle, stay in the L2 cache until summed)
     static constexpr std::size_t sumBlock = 256;
@@ -118,6 +120,9 @@ private:
     std::vector<std::int8_t> waits_;   //!< particle waits for the barrier (pairs from another thread)
     std::vector<Vec3> jForce_, jTorque_; //!< j-side sums of the particles that do not wait
     std::vector<std::vector<std::size_t>> waiting_; //!< per thread: its particles that wait
+    std::vector<std::size_t> splits_;  //!< thread t: particles [splits_[t], splits_[t+1])
+    std::vector<double> loopTime_;     //!< per thread: wall time of its block loop, last step
+    std::size_t splitsBuild_ = std::size_t(-1); //!< list build the splits were made for
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
