@@ -109,3 +109,30 @@ TEST(Neighbours, PeriodicWedgeEqualsBruteForce)
     }
     compare(p, wedge, 0.5e-3);
 }
+
+// Beyond the skin a pair is listed only while its history holds a bridge
+// (up to the bridged range): two spheres of radius 1 mm, gap 0.3 mm, skin
+// 0.1 mm, bridged range 0.5 mm.
+TEST(Neighbours, PairBeyondTheSkinIsListedOnlyWithABridge)
+{
+    PeriodicBox box({0.02, 0.02, 0.02}, false);
+    ParticleSet p;
+    p.add({0.010, 0.010, 0.010}, 1e-3, 2000.0);
+    p.add({0.0123, 0.010, 0.010}, 1e-3, 2000.0); // gap 0.3 mm
+    NeighbourList l;
+    l.build(p, box, 0.1e-3, 1, 0.5e-3);
+    EXPECT_EQ(l.pairs().size(), 0u); // no bridge: beyond the skin, not listed
+    NeighbourList::Pair q{0, 1, 0, ContactHistory{}};
+    q.h.bridge = 1;
+    l.restore({q}, {}, p.size());
+    l.build(p, box, 0.1e-3, 1, 0.5e-3);
+    ASSERT_EQ(l.pairs().size(), 1u); // bridged: kept, with its history
+    EXPECT_EQ(l.pairs().bridge[0], 1);
+    p.x[1].x = 0.0126; // gap 0.6 mm: beyond the bridged range
+    l.build(p, box, 0.1e-3, 1, 0.5e-3);
+    EXPECT_EQ(l.pairs().size(), 0u);
+    p.x[1].x = 0.01205; // gap 0.05 mm: within the skin, listed without a bridge
+    l.build(p, box, 0.1e-3, 1, 0.5e-3);
+    ASSERT_EQ(l.pairs().size(), 1u);
+    EXPECT_EQ(l.pairs().bridge[0], 0);
+}

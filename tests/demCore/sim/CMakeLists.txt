@@ -1,1 +1,2 @@
 demcore_add_test(testDemCorePreparation SOURCES testPreparation.cpp)
+demcore_add_test(testDemCorePairKernel SOURCES testPairKernel.cpp)
