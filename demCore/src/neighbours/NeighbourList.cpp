@@ -20,6 +20,7 @@ struct Point
 
 void NeighbourList::index(std::size_t n)
 {
+    ++revision_;
     iStart_.assign(n + 1, 0);
     for (const auto i : pairs_.i) ++iStart_[std::size_t(i) + 1];
     for (std::size_t i = 0; i < n; ++i) iStart_[i + 1] += iStart_[i];

@@ -100,13 +100,24 @@ void System::forcesAs(bool kick)
     const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
     const std::size_t n = p_.size();
     waits_.resize(n);
-    jForce_.resize(n);
-    jTorque_.resize(n);
+    jSum_.resize(n);
+    const std::int64_t* first = list_.pairs().i.data();
+    const std::int32_t* second = list_.secondPairs().data();
+    if (minFirstRevision_ != list_.revision() || minFirst_.size() != n)
+    {
+        // per particle: the smallest first index of its second pairs (the
+        // first of them; n when it has none)
+        minFirst_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const std::size_t s0 = list_.secondBegin(i);
+            minFirst_[i] = s0 < list_.secondBegin(i + 1) ? std::size_t(first[second[s0]]) : n;
+        }
+        minFirstRevision_ = list_.revision();
+    }
     const std::size_t nt = std::size_t(std::max(1, s_.threads));
     waiting_.resize(nt);
     balanceThreads(nt);
-    const std::int64_t* first = list_.pairs().i.data();
-    const std::int32_t* second = list_.secondPairs().data();
     #pragma omp parallel num_threads(s_.threads)
     {
         // whole blocks per thread: the kernel is then called on the same pair
@@ -138,10 +149,8 @@ void System::forcesAs(bool kick)
         std::vector<std::size_t> deferred;
         for (std::size_t i = begin; i < end; ++i)
         {
-            const std::size_t s0 = list_.secondBegin(i);
-            waits_[i] = s0 < list_.secondBegin(i + 1) && std::size_t(first[second[s0]]) < begin;
-            jForce_[i] = Vec3{};
-            jTorque_[i] = Vec3{};
+            waits_[i] = minFirst_[i] < begin;
+            jSum_[i] = JSum{};
         }
         const std::int64_t* J = list_.pairs().j.data();
         const double* jSide = records_.jSide.data();
@@ -156,8 +165,8 @@ void System::forcesAs(bool kick)
                 const std::size_t j = std::size_t(J[k]);
                 if (j >= end || waits_[j]) continue;
                 const double* line = jSide + PairRecords::lineSize*k;
-                jForce_[j] += Vec3{line[0], line[1], line[2]};
-                jTorque_[j] += Vec3{line[3], line[4], line[5]};
+                jSum_[j].force += Vec3{line[0], line[1], line[2]};
+                jSum_[j].torque += Vec3{line[3], line[4], line[5]};
             }
             for (std::size_t i = b; i < e; ++i)
             {
@@ -271,7 +280,7 @@ void System::sumParticle(std::size_t i, bool kick, bool accumulated)
         F += cf.force;
         T += cf.torqueI;
     }
-    Vec3 Fj = jForce_[i], Tj = jTorque_[i];
+    Vec3 Fj = jSum_[i].force, Tj = jSum_[i].torque;
     if (!accumulated)
     {
         const std::int32_t* jl = list_.secondPairs().data();

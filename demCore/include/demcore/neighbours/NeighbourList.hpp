@@ -63,6 +63,8 @@ public:
     std::size_t wallBegin(std::size_t i) const { return wStart_[i]; }
 
     std::size_t builds() const { return builds_; }
+    //- Changes with every new list (build or restore)
+    std::size_t revision() const { return revision_; }
     //- Are the lists indexed for n particles (built or restored)?
     bool covers(std::size_t n) const { return iStart_.size() == n + 1; }
     //- Forget lists and histories (after particles were added or removed)
@@ -77,6 +79,7 @@ private:
     std::vector<std::int32_t> jList_;
     std::vector<Vec3> xRef_;
     std::size_t builds_ = 0;
+    std::size_t revision_ = 0;
 };
 
 } // namespace demcore

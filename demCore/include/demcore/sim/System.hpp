@@ -100,7 +100,7 @@ private:
     template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating> void forcesAs(bool kick);
     //- Force and torque on particle i: gravity + its pair records + its
     //  walls; with kick, its second half-kick. accumulated: the j side is
-    //  in jForce_/jTorque_ (else it is read from the records)
+    //  in jSum_ (else it is read from the records)
     void sumParticle(std::size_t i, bool kick, bool accumulated);
     //- First particle of thread t's range of whole blocks (of nt threads)
     std::size_t blockSplit(std::size_t t, std::size_t nt) const;
@@ -118,7 +118,10 @@ private:
     NeighbourList list_;
     ImageTable imageTable_;
     std::vector<std::int8_t> waits_;   //!< particle waits for the barrier (pairs from another thread)
-    std::vector<Vec3> jForce_, jTorque_; //!< j-side sums of the particles that do not wait
+    struct JSum { Vec3 force, torque; }; //!< one 48-byte record: one cache miss per update
+    std::vector<JSum> jSum_;           //!< j-side sums of the particles that do not wait
+    std::vector<std::size_t> minFirst_; //!< smallest first index of a particle's second pairs
+    std::size_t minFirstRevision_ = std::size_t(-1);
     std::vector<std::vector<std::size_t>> waiting_; //!< per thread: its particles that wait
     std::vector<std::size_t> splits_;  //!< thread t: particles [splits_[t], splits_[t+1])
     std::vector<double> loopTime_;     //!< per thread: wall time of its block loop, last step
