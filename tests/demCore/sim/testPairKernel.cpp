@@ -3,7 +3,8 @@
 // kinematics by the formulas of ContactKinematics.hpp, the scalar pipeline
 // ContactLaw::evaluate, the out-of-reach and bridge-less cases cleared.
 // Random pairs (touching, bridged apart, out of reach) across rotating and
-// translating images, an odd count (the vector loop's remainder included).
+// translating images, an odd count (the vector loop's remainder included);
+// also with rolling and torsion resistance (the kernel's branchy instance).
 #include "demcore/geometry/Image.hpp"
 #include "demcore/sim/PairKernel.hpp"
 #include "testSupport.hpp"
@@ -21,7 +22,7 @@ struct Case
     PairTable pairs;
 };
 
-Case randomCase(bool rotating, std::size_t nPairs, std::uint64_t seed)
+Case randomCase(bool rotating, bool rolling, std::size_t nPairs, std::uint64_t seed)
 {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -61,6 +62,11 @@ Case randomCase(bool rotating, std::size_t nPairs, std::uint64_t seed)
         }
         PairTable::Pair q{std::int32_t(i), std::int32_t(i + 1), m, ContactHistory{}};
         q.h.slide = {1e-5*(u(rng) - 0.5), 1e-5*(u(rng) - 0.5), 1e-5*(u(rng) - 0.5)};
+        if (rolling) // (a law without rolling and torsion never sets those springs)
+        {
+            q.h.roll = {1e-5*(u(rng) - 0.5), 1e-5*(u(rng) - 0.5), 1e-5*(u(rng) - 0.5)};
+            q.h.twist = 1e-5*(u(rng) - 0.5);
+        }
         q.h.bridge = u(rng) < 0.5 ? 1 : 0;
         list.push_back(q);
     }
@@ -73,18 +79,30 @@ void expectNear(const Vec3& a, const Vec3& b, double scale, const char* what, st
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(a[d], b[d], 1e-12*scale) << what << " of pair " << k;
 }
 
-template<bool Bridge, bool Rotating>
+ContactLaw rollingLaw(bool bridge)
+{
+    ContactLaw::Parts parts;
+    parts.normal = NormalSpringDashpot(120.0, 0.5e-3);
+    parts.tangential = TangentialCundallStrack(120.0, 0.5e-3, 0.3);
+    parts.rolling = RollingResistance(60.0, 0.2e-3, 0.1);
+    parts.torsion = TorsionResistance(30.0, 0.1e-3, 0.05);
+    if (bridge) parts.bridge = WillettBridge(0.2, 20.0*M_PI/180.0, 75e-12);
+    return ContactLaw(parts);
+}
+
+template<bool Bridge, bool Rotating, bool RollTorsion = false>
 void compareKernel(std::uint64_t seed)
 {
-    const ContactLaw law = Bridge ? test::makeWetLaw(0.3, 0.2) : test::makeLaw(120.0, 0.5e-3, 0.3, 120.0, 0.5e-3);
-    Case c = randomCase(Rotating, 1003, seed);
+    const ContactLaw law = RollTorsion ? rollingLaw(Bridge)
+                         : Bridge ? test::makeWetLaw(0.3, 0.2) : test::makeLaw(120.0, 0.5e-3, 0.3, 120.0, 0.5e-3);
+    Case c = randomCase(Rotating, RollTorsion, 1003, seed);
     const PairTable before = c.pairs;
     PairRecords rec;
     rec.reset(c.pairs.size());
     const ImageTable table(c.images);
     ASSERT_EQ(table.rotating, Rotating);
     const double dt = 7e-6;
-    evaluatePairs<true, false, Bridge, Rotating>(law, PairKernelInput{c.p.x.data(), c.p.v.data(), c.p.w.data(),
+    evaluatePairs<true, RollTorsion, Bridge, Rotating>(law, PairKernelInput{c.p.x.data(), c.p.v.data(), c.p.w.data(),
                                                  c.p.radius.data(), dt}, table, c.pairs, rec, 0, c.pairs.size());
     std::size_t touching = 0, bridgedApart = 0, cleared = 0;
     for (std::size_t k = 0; k < before.size(); ++k)
@@ -105,6 +123,8 @@ void compareKernel(std::uint64_t seed)
         ck.vt = ck.vRel - ck.vn*ck.n;
         ck.dt = dt;
         ck.rBridge = 2.0*Ri*Rj/(Ri + Rj);
+        ck.omegaRel = c.p.w[q.i] - wj;
+        ck.rRoll = Ri*Rj/(Ri + Rj);
         ContactHistory h = q.h;
         ContactForce f;
         const bool acts = dist < Ri + Rj + law.interactionRange() && (!Bridge || q.h.bridge || ck.overlap >= 0.0);
@@ -121,6 +141,8 @@ void compareKernel(std::uint64_t seed)
         expectNear(rec.torqueOnJ(k), im.rotateBack(f.torqueJ), tScale, "torque on j", k);
         EXPECT_EQ(rec.flags[k], (f.interacting ? 1 : 0) | (f.bridge ? 2 : 0)) << k;
         expectNear(c.pairs.history(k).slide, h.slide, 1e-5, "spring", k);
+        expectNear(c.pairs.history(k).roll, h.roll, 1e-5, "rolling spring", k);
+        EXPECT_NEAR(c.pairs.twist[k], h.twist, 1e-17) << k;
         EXPECT_EQ(c.pairs.bridge[k], h.bridge) << k;
     }
     // every kind of pair occurred
@@ -134,3 +156,4 @@ TEST(PairKernel, DryTranslatedImagesEqualThePlainEvaluation) { compareKernel<fal
 TEST(PairKernel, DryRotatedImagesEqualThePlainEvaluation) { compareKernel<false, true>(2); }
 TEST(PairKernel, WetTranslatedImagesEqualThePlainEvaluation) { compareKernel<true, false>(3); }
 TEST(PairKernel, WetRotatedImagesEqualThePlainEvaluation) { compareKernel<true, true>(4); }
+TEST(PairKernel, RollingAndTorsionEqualThePlainEvaluation) { compareKernel<true, true, true>(5); }
