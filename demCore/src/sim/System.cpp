@@ -145,7 +145,7 @@ void System::forcesAs(bool kick)
         // The j side of a particle that does not wait is accumulated as the
         // block's pairs come (ascending pair index: the order in which the
         // waiting ones read their records), into a small array that stays
-        // in cache, instead of reading one scattered record line per pair.
+        // in cache, instead of reading the scattered records of its pairs.
         std::vector<std::size_t> deferred;
         for (std::size_t i = begin; i < end; ++i)
         {
@@ -153,7 +153,7 @@ void System::forcesAs(bool kick)
             jSum_[i] = JSum{};
         }
         const std::int64_t* J = list_.pairs().j.data();
-        const double* jSide = records_.jSide.data();
+        const PairRecords& rec = records_;
         for (std::size_t b = begin; b < end; b += sumBlock)
         {
             const std::size_t e = std::min(end, b + sumBlock);
@@ -164,9 +164,8 @@ void System::forcesAs(bool kick)
             {
                 const std::size_t j = std::size_t(J[k]);
                 if (j >= end || waits_[j]) continue;
-                const double* line = jSide + PairRecords::lineSize*k;
-                jSum_[j].force += Vec3{line[0], line[1], line[2]};
-                jSum_[j].torque += Vec3{line[3], line[4], line[5]};
+                jSum_[j].force += rec.forceOnJ(k);
+                jSum_[j].torque += rec.torqueOnJ(k);
             }
             for (std::size_t i = b; i < e; ++i)
             {

@@ -14,12 +14,12 @@
 // and torsion (the paper's model) the loop is branch-free; with them the
 // same loop runs, partly scalar.
 //
-// Records: the side of i as arrays (force, torque, flags: contiguous vector
-// stores, read in order by the sum over i's pairs); the side of j as one
-// 64-byte line per pair, already rotated back into j's frame (-R^T f, R^T t_j,
-// two zero pads: a group of 8 doubles is the interleaved store GCC
-// vectorises), because the sum over j's pairs visits them out of order and
-// one line costs one cache miss where six arrays cost six.
+// Records: arrays (contiguous vector stores) for both sides: force, torque
+// and flags of i; force and torque of j, already rotated back into j's frame
+// (-R^T f, R^T t_j). Both are read in pair order right after the kernel, by
+// the block's sums (System.cpp). (An earlier layout wrote j's side as one
+// 64-byte line per pair for out-of-order readers; once the j side was summed
+// in pair order, the arrays were faster: no interleaving shuffles.)
 //
 // What a pair stores does not depend on which other pairs are in the same
 // call, so any split of [0, size) between threads gives the same records;
@@ -31,7 +31,6 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
-#include <new>
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
@@ -40,42 +39,27 @@
 namespace demcore
 {
 
-//- Allocator of 64-byte aligned memory (one record line per cache line)
-template<class T>
-struct CacheLineAllocator
-{
-    using value_type = T;
-    CacheLineAllocator() = default;
-    template<class U> CacheLineAllocator(const CacheLineAllocator<U>&) {}
-    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n*sizeof(T), std::align_val_t(64))); }
-    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
-    template<class U> bool operator==(const CacheLineAllocator<U>&) const { return true; }
-    template<class U> bool operator!=(const CacheLineAllocator<U>&) const { return false; }
-};
-
 //- What the kernel writes per pair (zero for a pair that does not interact)
 struct PairRecords
 {
-    static constexpr std::size_t lineSize = 8; //!< doubles per j-side line
     std::vector<double> fx, fy, fz;    //!< force on i (j gets its negative)
     std::vector<double> tix, tiy, tiz; //!< torque on i
     std::vector<std::int64_t> flags;   //!< bit 0: interacting, bit 1: bridge
-    //- j side, per pair: force and torque on j in j's frame, 2 zero pads
-    std::vector<double, CacheLineAllocator<double>> jSide;
+    std::vector<double> fjx, fjy, fjz; //!< force on j, in j's frame (-R^T f)
+    std::vector<double> tjx, tjy, tjz; //!< torque on j, in j's frame
 
     std::size_t size() const { return flags.size(); }
     //- n records, all zero
     void reset(std::size_t n)
     {
-        for (auto* a : {&fx, &fy, &fz, &tix, &tiy, &tiz}) a->assign(n, 0.0);
+        for (auto* a : {&fx, &fy, &fz, &tix, &tiy, &tiz, &fjx, &fjy, &fjz, &tjx, &tjy, &tjz}) a->assign(n, 0.0);
         flags.assign(n, 0);
-        jSide.assign(lineSize*n, 0.0);
     }
     Vec3 force(std::size_t k) const { return {fx[k], fy[k], fz[k]}; }
     Vec3 torqueI(std::size_t k) const { return {tix[k], tiy[k], tiz[k]}; }
     //- Force and torque on j, in j's own frame
-    Vec3 forceOnJ(std::size_t k) const { const double* l = &jSide[lineSize*k]; return {l[0], l[1], l[2]}; }
-    Vec3 torqueOnJ(std::size_t k) const { const double* l = &jSide[lineSize*k]; return {l[3], l[4], l[5]}; }
+    Vec3 forceOnJ(std::size_t k) const { return {fjx[k], fjy[k], fjz[k]}; }
+    Vec3 torqueOnJ(std::size_t k) const { return {tjx[k], tjy[k], tjz[k]}; }
 };
 
 //- The periodic images: rotation as arrays (gathered by image index in the
@@ -179,7 +163,12 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
     double* tiy = out.tiy.data();
     double* tiz = out.tiz.data();
     std::int64_t* flags = out.flags.data();
-    double* jSide = out.jSide.data();
+    double* fjxOut = out.fjx.data();
+    double* fjyOut = out.fjy.data();
+    double* fjzOut = out.fjz.data();
+    double* tjxOut = out.tjx.data();
+    double* tjyOut = out.tjy.data();
+    double* tjzOut = out.tjz.data();
 
     // Per chunk of pairs: the particles' vectors staged into component
     // arrays (stageVec3), then one vectorised loop over the chunk.
@@ -274,15 +263,12 @@ void evaluatePairs(const ContactLaw law, const PairKernelInput in, const ImageTa
         // j's side, rotated back through the image: -R^T f and R^T t_j
         const double fjx = acts ? f.force.x : 0.0, fjy = acts ? f.force.y : 0.0;
         const double tjx = acts ? f.torqueJ.x : 0.0, tjy = acts ? f.torqueJ.y : 0.0;
-        double* line = jSide + PairRecords::lineSize*k;
-        line[0] = Rotating ? -(c*fjx + s*fjy) : -fjx;
-        line[1] = Rotating ? -(c*fjy - s*fjx) : -fjy;
-        line[2] = acts ? -f.force.z : 0.0;
-        line[3] = Rotating ? c*tjx + s*tjy : tjx;
-        line[4] = Rotating ? c*tjy - s*tjx : tjy;
-        line[5] = acts ? f.torqueJ.z : 0.0;
-        line[6] = 0.0;
-        line[7] = 0.0;
+        fjxOut[k] = Rotating ? -(c*fjx + s*fjy) : -fjx;
+        fjyOut[k] = Rotating ? -(c*fjy - s*fjx) : -fjy;
+        fjzOut[k] = acts ? -f.force.z : 0.0;
+        tjxOut[k] = Rotating ? c*tjx + s*tjy : tjx;
+        tjyOut[k] = Rotating ? c*tjy - s*tjx : tjy;
+        tjzOut[k] = acts ? f.torqueJ.z : 0.0;
     }
     }
 }
