@@ -99,7 +99,6 @@ void System::forcesAs(bool kick)
 {
     const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
     const std::size_t n = p_.size();
-    waits_.resize(n);
     jSum_.resize(n);
     const std::int64_t* first = list_.pairs().i.data();
     const std::int32_t* second = list_.secondPairs().data();
@@ -147,11 +146,8 @@ void System::forcesAs(bool kick)
         // waiting ones read their records), into a small array that stays
         // in cache, instead of reading the scattered records of its pairs.
         std::vector<std::size_t> deferred;
-        for (std::size_t i = begin; i < end; ++i)
-        {
-            waits_[i] = minFirst_[i] < begin;
-            jSum_[i] = JSum{};
-        }
+        // a particle waits when its smallest first index is below begin
+        for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
         const std::int64_t* J = list_.pairs().j.data();
         const PairRecords& rec = records_;
         for (std::size_t b = begin; b < end; b += sumBlock)
@@ -163,13 +159,13 @@ void System::forcesAs(bool kick)
             for (std::size_t k = kb; k < ke; ++k)
             {
                 const std::size_t j = std::size_t(J[k]);
-                if (j >= end || waits_[j]) continue;
+                if (j >= end || minFirst_[j] < begin) continue;
                 jSum_[j].force += rec.forceOnJ(k);
                 jSum_[j].torque += rec.torqueOnJ(k);
             }
             for (std::size_t i = b; i < e; ++i)
             {
-                if (waits_[i]) deferred.push_back(i);
+                if (minFirst_[i] < begin) deferred.push_back(i);
                 else sumParticle(i, kick, true);
             }
         }
@@ -199,12 +195,12 @@ void System::balanceThreads(std::size_t nt)
     // a thread leaves for after the barrier make a cost model miss). Only
     // the timing depends on this: no result does.
     const std::size_t n = p_.size();
-    if (splits_.size() != nt + 1 || splitsBuild_ != list_.builds() || splits_.back() != n)
+    if (splits_.size() != nt + 1 || splitsRevision_ != list_.revision() || splits_.back() != n)
     {
         splits_.resize(nt + 1);
         for (std::size_t t = 0; t <= nt; ++t) splits_[t] = blockSplit(t, nt);
         loopTime_.assign(nt, 0.0);
-        splitsBuild_ = list_.builds();
+        splitsRevision_ = list_.revision();
         return;
     }
     for (std::size_t t = 1; t < nt; ++t)
@@ -274,7 +270,6 @@ void System::sumParticle(std::size_t i, bool kick, bool accumulated)
         c.dt = s_.dt;
         const ContactForce cf = wallLaw_.evaluate(c, q.h);
         out.f = cf.force;
-        out.tj = Vec3{};
         out.flags = std::int8_t((cf.interacting ? 1 : 0) | (cf.bridge ? 2 : 0));
         F += cf.force;
         T += cf.torqueI;

@@ -43,7 +43,7 @@ public:
     //- Force record of one wall pair
     struct PairForce
     {
-        Vec3 f, tj;   //!< force on i, torque on j (0 for a wall)
+        Vec3 f;       //!< force on the particle
         std::int8_t flags = 0;  //!< bit 0: interacting, bit 1: bridge
     };
 
@@ -117,7 +117,6 @@ private:
     Settings s_;
     NeighbourList list_;
     ImageTable imageTable_;
-    std::vector<std::int8_t> waits_;   //!< particle waits for the barrier (pairs from another thread)
     struct JSum { Vec3 force, torque; }; //!< one 48-byte record: one cache miss per update
     std::vector<JSum> jSum_;           //!< j-side sums of the particles that do not wait
     std::vector<std::size_t> minFirst_; //!< smallest first index of a particle's second pairs
@@ -125,7 +124,7 @@ private:
     std::vector<std::vector<std::size_t>> waiting_; //!< per thread: its particles that wait
     std::vector<std::size_t> splits_;  //!< thread t: particles [splits_[t], splits_[t+1])
     std::vector<double> loopTime_;     //!< per thread: wall time of its block loop, last step
-    std::size_t splitsBuild_ = std::size_t(-1); //!< list build the splits were made for
+    std::size_t splitsRevision_ = std::size_t(-1); //!< list revision the splits were made for
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
