@@ -127,15 +127,20 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
     const std::vector<WallPair>& oldW = walls_;
     #pragma omp parallel num_threads(nt)
     {
-        int t = 0;
+        int t = 0, team = 1;
 #ifdef _OPENMP
         t = omp_get_thread_num();
+        team = omp_get_num_threads();
 #endif
-        const std::size_t b = n*std::size_t(t)/std::size_t(nt), e = n*std::size_t(t + 1)/std::size_t(nt);
-        auto& out = part[t];
-        auto& wout = wallPart[t];
         struct Candidate { Pair q; bool near; };
         std::vector<Candidate> found;
+        // part r by thread r (by threads r, r + team, ... should OpenMP give
+        // a smaller team than asked for: every part is searched)
+        for (int r = t; r < nt; r += team)
+        {
+        const std::size_t b = n*std::size_t(r)/std::size_t(nt), e = n*std::size_t(r + 1)/std::size_t(nt);
+        auto& out = part[r];
+        auto& wout = wallPart[r];
         for (std::size_t i = b; i < e; ++i)
         {
             const Vec3 xi = p.x[i];
@@ -193,6 +198,7 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
                     if (oldW[o].wall == wp.wall) { wp.h = oldW[o].h; break; }
                 wout.push_back(wp);
             }
+        }
         }
     }
     PairTable pairs;

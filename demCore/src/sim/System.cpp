@@ -1,4 +1,5 @@
 #include "demcore/sim/System.hpp"
+#include <chrono>
 #include <cmath>
 #ifdef _OPENMP
 #include <omp.h>
@@ -6,6 +7,18 @@
 
 namespace demcore
 {
+
+namespace
+{
+inline double wallClock()
+{
+#ifdef _OPENMP
+    return omp_get_wtime();
+#else
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+#endif
+}
+} // namespace
 
 System::System(ParticleSet particles, std::shared_ptr<const Domain> domain,
                ContactLaw law, ContactLaw wallLaw, Settings settings)
@@ -119,37 +132,38 @@ void System::forcesAs(bool kick)
     balanceThreads(nt);
     #pragma omp parallel num_threads(s_.threads)
     {
-        // whole blocks per thread: the kernel is then called on the same pair
-        // ranges for any thread count, so the same pairs fall in its vector
-        // body and its scalar remainder (which may round differently)
-        // The blocks are split so that each thread gets about the same cost,
-        // counted as pairs + particles (the kernel and the sums).
-        std::size_t begin = 0, end = n, t = 0, nt = 1;
+        // nt ranges of whole blocks (splits_), range r run by thread r (by
+        // threads r, r + team, ... should OpenMP give a smaller team): the
+        // kernel is then called on the same pair ranges for any thread
+        // count, so the same pairs fall in its vector body and its scalar
+        // remainder (which may round differently)
+        std::size_t t = 0, team = 1;
 #ifdef _OPENMP
-        nt = std::size_t(omp_get_num_threads());
+        team = std::size_t(omp_get_num_threads());
         t = std::size_t(omp_get_thread_num());
-        begin = splits_[t];
-        end = splits_[t + 1];
-        const double loopStart = omp_get_wtime();
 #endif
+        const std::int64_t* J = list_.pairs().j.data();
+        const PairRecords& rec = records_;
+        for (std::size_t r = t; r < nt; r += team)
+        {
+        const double loopStart = wallClock();
+        const std::size_t begin = splits_[r], end = splits_[r + 1];
         // Blocks of particles: the kernel on the pairs whose first particle
         // is in the block, then the sums of the block's particles while their
         // records are still in cache. A particle can be summed once every
         // pair it is second in has been evaluated: pairs of earlier particles
-        // of this thread are; a particle with a pair from another thread's
-        // range (its smallest first index, the first of its second pairs, is
-        // below begin) waits for the barrier. Such a particle is also the only
-        // kind another thread's kernel reads, so no velocity is kicked before
+        // of this range are; a particle with a pair from another range (its
+        // smallest first index, the first of its second pairs, is below
+        // begin) waits for the barrier. Such a particle is also the only
+        // kind another range's kernel reads, so no velocity is kicked before
         // every pair has read it. The sums do not depend on when they run.
         // The j side of a particle that does not wait is accumulated as the
         // block's pairs come (ascending pair index: the order in which the
         // waiting ones read their records), into a small array that stays
         // in cache, instead of reading the scattered records of its pairs.
-        std::vector<std::size_t> deferred;
-        // a particle waits when its smallest first index is below begin
+        std::vector<std::size_t>& deferred = waiting_[r];
+        deferred.clear();
         for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
-        const std::int64_t* J = list_.pairs().j.data();
-        const PairRecords& rec = records_;
         for (std::size_t b = begin; b < end; b += sumBlock)
         {
             const std::size_t e = std::min(end, b + sumBlock);
@@ -169,17 +183,15 @@ void System::forcesAs(bool kick)
                 else sumParticle(i, kick, true);
             }
         }
-        // the waiting particles, shared out between the threads
-        waiting_[t].swap(deferred);
-#ifdef _OPENMP
-        loopTime_[t] = omp_get_wtime() - loopStart;
-#endif
+        loopTime_[r] = wallClock() - loopStart;
+        }
         #pragma omp barrier
-        // the lists one after the other, each thread an equal share
+        // the waiting particles: the lists one after the other, each thread
+        // an equal share
         std::size_t total = 0;
         for (std::size_t q = 0; q < nt; ++q) total += waiting_[q].size();
         std::size_t q = 0, offset = 0;
-        for (std::size_t a = total*t/nt; a < total*(t + 1)/nt; ++a)
+        for (std::size_t a = total*t/team; a < total*(t + 1)/team; ++a)
         {
             while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
             sumParticle(waiting_[q][a - offset], kick, false);
@@ -189,26 +201,43 @@ void System::forcesAs(bool kick)
 
 void System::balanceThreads(std::size_t nt)
 {
-    // Thread ranges: whole blocks. A fresh list (or thread count) starts
-    // from the cost split; then each step moves a boundary by one block
-    // towards the thread that finished its block loop earlier (the particles
-    // a thread leaves for after the barrier make a cost model miss). Only
-    // the timing depends on this: no result does.
+    // Thread ranges: whole blocks. A new particle or thread count starts
+    // from the cost split; then a boundary moves by one block towards the
+    // thread that finishes its block loop earlier, on smoothed loop times,
+    // and only when the difference exceeds one block's time (else the move
+    // would make it worse, and a block that changes thread every step drags
+    // its particles' and pairs' cache lines from core to core). The splits
+    // outlive list builds: particles keep their indices. Only the timing
+    // depends on this: no result does.
     const std::size_t n = p_.size();
-    if (splits_.size() != nt + 1 || splitsRevision_ != list_.revision() || splits_.back() != n)
+    if (splits_.size() != nt + 1 || splits_.back() != n)
     {
         splits_.resize(nt + 1);
         for (std::size_t t = 0; t <= nt; ++t) splits_[t] = blockSplit(t, nt);
         loopTime_.assign(nt, 0.0);
-        splitsRevision_ = list_.revision();
+        smoothedTime_.assign(nt, 0.0);
         return;
     }
+    for (std::size_t t = 0; t < nt; ++t)
+        smoothedTime_[t] = smoothedTime_[t] > 0.0 ? 0.75*smoothedTime_[t] + 0.25*loopTime_[t] : loopTime_[t];
     for (std::size_t t = 1; t < nt; ++t)
     {
-        if (loopTime_[t - 1] > 1.02*loopTime_[t] && splits_[t] >= splits_[t - 1] + 2*sumBlock)
+        double& below = smoothedTime_[t - 1];
+        double& above = smoothedTime_[t];
+        const double blockBelow = below*double(sumBlock)/double(std::max<std::size_t>(1, splits_[t] - splits_[t - 1]));
+        const double blockAbove = above*double(sumBlock)/double(std::max<std::size_t>(1, splits_[t + 1] - splits_[t]));
+        if (below - above > blockBelow && splits_[t] >= splits_[t - 1] + 2*sumBlock)
+        {
             splits_[t] -= sumBlock;
-        else if (loopTime_[t] > 1.02*loopTime_[t - 1] && splits_[t] + 2*sumBlock <= splits_[t + 1])
+            below -= blockBelow;
+            above += blockBelow;
+        }
+        else if (above - below > blockAbove && splits_[t] + 2*sumBlock <= splits_[t + 1])
+        {
             splits_[t] += sumBlock;
+            above -= blockAbove;
+            below += blockAbove;
+        }
     }
 }
 
@@ -306,9 +335,21 @@ void System::step()
     const double c = std::cos(Om*dt), s = std::sin(Om*dt);
     const bool listed = list_.covers(p_.size()) && !forceRebuild_;
     double maxDisp2 = 0.0;
-    // first half-kick and drift, and the largest displacement since the build
-    #pragma omp parallel for num_threads(s_.threads) schedule(static) reduction(max:maxDisp2)
-    for (long i = 0; i < n; ++i)
+    // first half-kick and drift, and the largest displacement since the build;
+    // each thread drifts the range it computes forces for (when the split is
+    // known): those particles are then in its cache
+    const std::size_t nt = std::size_t(std::max(1, s_.threads));
+    const bool ownRanges = splits_.size() == nt + 1 && splits_.back() == std::size_t(n);
+    #pragma omp parallel num_threads(s_.threads) reduction(max:maxDisp2)
+    {
+    long from = 0, to = n;
+#ifdef _OPENMP
+    const std::size_t t = std::size_t(omp_get_thread_num()), team = std::size_t(omp_get_num_threads());
+    const bool own = ownRanges && team == nt;
+    from = long(own ? splits_[t] : std::size_t(n)*t/team);
+    to = long(own ? splits_[t + 1] : std::size_t(n)*(t + 1)/team);
+#endif
+    for (long i = from; i < to; ++i)
     {
         if (p_.kind[i] == Free)
         {
@@ -325,6 +366,7 @@ void System::step()
         }
         else continue;
         if (listed) maxDisp2 = std::max(maxDisp2, norm2(p_.x[i] - list_.reference(std::size_t(i))));
+    }
     }
     const double half = 0.5*s_.skin;
     if (!listed || maxDisp2 > half*half) rebuild();

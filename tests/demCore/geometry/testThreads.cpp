@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <omp.h>
 
 using namespace demcore;
 
@@ -48,11 +49,8 @@ ParticleSet runWedge(int threads)
     EXPECT_GT(sys.neighbours().builds(), 3u);
     return sys.particles();
 }
-} // namespace
-
-TEST(Threads, WedgeRunIsIdenticalForOneAndTwoThreads)
+void expectSameState(const ParticleSet& a, const ParticleSet& b)
 {
-    const ParticleSet a = runWedge(1), b = runWedge(2);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         for (int d = 0; d < 3; ++d)
@@ -62,3 +60,36 @@ TEST(Threads, WedgeRunIsIdenticalForOneAndTwoThreads)
             ASSERT_EQ(a.w[i][d], b.w[i][d]) << i;
         }
 }
+} // namespace
+
+TEST(Threads, WedgeRunIsIdenticalForOneAndTwoThreads)
+{
+    const ParticleSet a = runWedge(1), b = runWedge(2);
+    expectSameState(a, b);
+}
+
+TEST(Threads, ASmallerTeamThanAskedForRunsEveryRangeAndGivesTheSameState)
+{
+    // OpenMP may give a parallel region fewer threads than asked for (here:
+    // regions nested in an active one get a team of one). The engine then
+    // runs each thread's range in turn; the state must equal the 1-thread run.
+    const ParticleSet a = runWedge(1);
+    ParticleSet b;
+    int nestedTeam = 0;
+    omp_set_max_active_levels(1);
+    #pragma omp parallel num_threads(2)
+    {
+        #pragma omp single
+        {
+            #pragma omp parallel num_threads(3)
+            {
+                #pragma omp master
+                nestedTeam = omp_get_num_threads();
+            }
+            b = runWedge(3);
+        }
+    }
+    ASSERT_EQ(nestedTeam, 1);
+    expectSameState(a, b);
+}
+

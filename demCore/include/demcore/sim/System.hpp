@@ -121,10 +121,10 @@ private:
     std::vector<JSum> jSum_;           //!< j-side sums of the particles that do not wait
     std::vector<std::size_t> minFirst_; //!< smallest first index of a particle's second pairs
     std::size_t minFirstRevision_ = std::size_t(-1);
-    std::vector<std::vector<std::size_t>> waiting_; //!< per thread: its particles that wait
+    std::vector<std::vector<std::size_t>> waiting_; //!< per range: its particles that wait
     std::vector<std::size_t> splits_;  //!< thread t: particles [splits_[t], splits_[t+1])
-    std::vector<double> loopTime_;     //!< per thread: wall time of its block loop, last step
-    std::size_t splitsRevision_ = std::size_t(-1); //!< list revision the splits were made for
+    std::vector<double> loopTime_;     //!< per range: wall time of its block loop, last step
+    std::vector<double> smoothedTime_; //!< per thread: loop time, smoothed over steps
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
