@@ -81,34 +81,30 @@ void System::rebuild()
     forceRebuild_ = false;
 }
 
-void System::computeForces(bool kick)
+bool System::computeForces(bool kick, bool drift)
 {
     if (records_.size() != list_.pairs().size()) records_.reset(list_.pairs().size());
     wf_.resize(list_.wallPairs().size());
     const bool t = law_.hasTangential(), r = law_.hasRollingOrTorsion(), b = law_.adhesive();
-    if (imageTable_.rotating) forcesFor<true>(kick, t, r, b);
-    else forcesFor<false>(kick, t, r, b);
+    return imageTable_.rotating ? forcesFor<true>(kick, drift, t, r, b) : forcesFor<false>(kick, drift, t, r, b);
 }
 
 template<bool Rotating>
-void System::forcesFor(bool kick, bool tangential, bool rollTorsion, bool bridge)
+bool System::forcesFor(bool kick, bool drift, bool tangential, bool rollTorsion, bool bridge)
 {
     if (bridge)
     {
-        if (rollTorsion) forcesAs<true, true, true, Rotating>(kick);
-        else if (tangential) forcesAs<true, false, true, Rotating>(kick);
-        else forcesAs<false, false, true, Rotating>(kick);
+        if (rollTorsion) return forcesAs<true, true, true, Rotating>(kick, drift);
+        if (tangential) return forcesAs<true, false, true, Rotating>(kick, drift);
+        return forcesAs<false, false, true, Rotating>(kick, drift);
     }
-    else
-    {
-        if (rollTorsion) forcesAs<true, true, false, Rotating>(kick);
-        else if (tangential) forcesAs<true, false, false, Rotating>(kick);
-        else forcesAs<false, false, false, Rotating>(kick);
-    }
+    if (rollTorsion) return forcesAs<true, true, false, Rotating>(kick, drift);
+    if (tangential) return forcesAs<true, false, false, Rotating>(kick, drift);
+    return forcesAs<false, false, false, Rotating>(kick, drift);
 }
 
 template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating>
-void System::forcesAs(bool kick)
+bool System::forcesAs(bool kick, bool drift)
 {
     const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
     const std::size_t n = p_.size();
@@ -130,6 +126,9 @@ void System::forcesAs(bool kick)
     const std::size_t nt = std::size_t(std::max(1, s_.threads));
     waiting_.resize(nt);
     balanceThreads(nt);
+    maxDisp2_.assign(nt, 0.0);
+    const double half = 0.5*s_.skin;
+    bool moved = false;
     #pragma omp parallel num_threads(s_.threads)
     {
         // nt ranges of whole blocks (splits_), range r run by thread r (by
@@ -142,61 +141,78 @@ void System::forcesAs(bool kick)
         team = std::size_t(omp_get_num_threads());
         t = std::size_t(omp_get_thread_num());
 #endif
-        const std::int64_t* J = list_.pairs().j.data();
-        const PairRecords& rec = records_;
-        for (std::size_t r = t; r < nt; r += team)
+        // the first half-kick and drift of the ranges this thread takes
+        // (their particles are then in its cache), and the list check
+        bool skip = false;
+        if (drift)
         {
-        const double loopStart = wallClock();
-        const std::size_t begin = splits_[r], end = splits_[r + 1];
-        // Blocks of particles: the kernel on the pairs whose first particle
-        // is in the block, then the sums of the block's particles while their
-        // records are still in cache. A particle can be summed once every
-        // pair it is second in has been evaluated: pairs of earlier particles
-        // of this range are; a particle with a pair from another range (its
-        // smallest first index, the first of its second pairs, is below
-        // begin) waits for the barrier. Such a particle is also the only
-        // kind another range's kernel reads, so no velocity is kicked before
-        // every pair has read it. The sums do not depend on when they run.
-        // The j side of a particle that does not wait is accumulated as the
-        // block's pairs come (ascending pair index: the order in which the
-        // waiting ones read their records), into a small array that stays
-        // in cache, instead of reading the scattered records of its pairs.
-        std::vector<std::size_t>& deferred = waiting_[r];
-        deferred.clear();
-        for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
-        for (std::size_t b = begin; b < end; b += sumBlock)
-        {
-            const std::size_t e = std::min(end, b + sumBlock);
-            const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
-            evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(), records_,
-                                                                     kb, ke);
-            for (std::size_t k = kb; k < ke; ++k)
-            {
-                const std::size_t j = std::size_t(J[k]);
-                if (j >= end || minFirst_[j] < begin) continue;
-                jSum_[j].force += rec.forceOnJ(k);
-                jSum_[j].torque += rec.torqueOnJ(k);
-            }
-            for (std::size_t i = b; i < e; ++i)
-            {
-                if (minFirst_[i] < begin) deferred.push_back(i);
-                else sumParticle(i, kick, true);
-            }
+            for (std::size_t r = t; r < nt; r += team) maxDisp2_[r] = this->drift(splits_[r], splits_[r + 1], true);
+            #pragma omp barrier
+            double maxDisp2 = 0.0;
+            for (const double m : maxDisp2_) maxDisp2 = std::max(maxDisp2, m);
+            // every thread takes the same decision
+            skip = maxDisp2 > half*half;
+            if (skip && t == 0) moved = true;
         }
-        loopTime_[r] = wallClock() - loopStart;
-        }
-        #pragma omp barrier
-        // the waiting particles: the lists one after the other, each thread
-        // an equal share
-        std::size_t total = 0;
-        for (std::size_t q = 0; q < nt; ++q) total += waiting_[q].size();
-        std::size_t q = 0, offset = 0;
-        for (std::size_t a = total*t/team; a < total*(t + 1)/team; ++a)
+        if (!skip)
         {
-            while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
-            sumParticle(waiting_[q][a - offset], kick, false);
+            const std::int64_t* J = list_.pairs().j.data();
+            const PairRecords& rec = records_;
+            for (std::size_t r = t; r < nt; r += team)
+            {
+            const double loopStart = wallClock();
+            const std::size_t begin = splits_[r], end = splits_[r + 1];
+            // Blocks of particles: the kernel on the pairs whose first particle
+            // is in the block, then the sums of the block's particles while their
+            // records are still in cache. A particle can be summed once every
+            // pair it is second in has been evaluated: pairs of earlier particles
+            // of this range are; a particle with a pair from another range (its
+            // smallest first index, the first of its second pairs, is below
+            // begin) waits for the barrier. Such a particle is also the only
+            // kind another range's kernel reads, so no velocity is kicked before
+            // every pair has read it. The sums do not depend on when they run.
+            // The j side of a particle that does not wait is accumulated as the
+            // block's pairs come (ascending pair index: the order in which the
+            // waiting ones read their records), into a small array that stays
+            // in cache, instead of reading the scattered records of its pairs.
+            std::vector<std::size_t>& deferred = waiting_[r];
+            deferred.clear();
+            for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
+            for (std::size_t b = begin; b < end; b += sumBlock)
+            {
+                const std::size_t e = std::min(end, b + sumBlock);
+                const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
+                evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(), records_,
+                                                                         kb, ke);
+                for (std::size_t k = kb; k < ke; ++k)
+                {
+                    const std::size_t j = std::size_t(J[k]);
+                    if (j >= end || minFirst_[j] < begin) continue;
+                    jSum_[j].force += rec.forceOnJ(k);
+                    jSum_[j].torque += rec.torqueOnJ(k);
+                }
+                for (std::size_t i = b; i < e; ++i)
+                {
+                    if (minFirst_[i] < begin) deferred.push_back(i);
+                    else sumParticle(i, kick, true);
+                }
+            }
+            loopTime_[r] = wallClock() - loopStart;
+            }
+            #pragma omp barrier
+            // the waiting particles: the lists one after the other, each thread
+            // an equal share
+            std::size_t total = 0;
+            for (std::size_t q = 0; q < nt; ++q) total += waiting_[q].size();
+            std::size_t q = 0, offset = 0;
+            for (std::size_t a = total*t/team; a < total*(t + 1)/team; ++a)
+            {
+                while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
+                sumParticle(waiting_[q][a - offset], kick, false);
+            }
         }
     }
+    return !moved;
 }
 
 void System::balanceThreads(std::size_t nt)
@@ -327,29 +343,13 @@ void System::sumParticle(std::size_t i, bool kick, bool accumulated)
     }
 }
 
-void System::step()
+double System::drift(std::size_t from, std::size_t to, bool listed)
 {
     const double dt = s_.dt, h = 0.5*dt;
-    const long n = long(p_.size());
     const double Om = s_.rotationRate;
     const double c = std::cos(Om*dt), s = std::sin(Om*dt);
-    const bool listed = list_.covers(p_.size()) && !forceRebuild_;
     double maxDisp2 = 0.0;
-    // first half-kick and drift, and the largest displacement since the build;
-    // each thread drifts the range it computes forces for (when the split is
-    // known): those particles are then in its cache
-    const std::size_t nt = std::size_t(std::max(1, s_.threads));
-    const bool ownRanges = splits_.size() == nt + 1 && splits_.back() == std::size_t(n);
-    #pragma omp parallel num_threads(s_.threads) reduction(max:maxDisp2)
-    {
-    long from = 0, to = n;
-#ifdef _OPENMP
-    const std::size_t t = std::size_t(omp_get_thread_num()), team = std::size_t(omp_get_num_threads());
-    const bool own = ownRanges && team == nt;
-    from = long(own ? splits_[t] : std::size_t(n)*t/team);
-    to = long(own ? splits_[t + 1] : std::size_t(n)*(t + 1)/team);
-#endif
-    for (long i = from; i < to; ++i)
+    for (std::size_t i = from; i < to; ++i)
     {
         if (p_.kind[i] == Free)
         {
@@ -365,13 +365,32 @@ void System::step()
             p_.w[i] = {0.0, 0.0, Om};
         }
         else continue;
-        if (listed) maxDisp2 = std::max(maxDisp2, norm2(p_.x[i] - list_.reference(std::size_t(i))));
+        if (listed) maxDisp2 = std::max(maxDisp2, norm2(p_.x[i] - list_.reference(i)));
     }
+    return maxDisp2;
+}
+
+void System::step()
+{
+    // Usually one parallel region: first half-kick and drift, the list
+    // check, the forces and the second half-kick. When a particle moved
+    // more than skin/2 the list is rebuilt on the drifted state and the
+    // forces follow in a second region.
+    if (!list_.covers(p_.size()) || forceRebuild_)
+    {
+        const long n = long(p_.size());
+        #pragma omp parallel for num_threads(s_.threads) schedule(static)
+        for (long b = 0; b < n; b += long(sumBlock))
+            drift(std::size_t(b), std::size_t(std::min(n, b + long(sumBlock))), false);
+        rebuild();
+        computeForces(true);
     }
-    const double half = 0.5*s_.skin;
-    if (!listed || maxDisp2 > half*half) rebuild();
-    computeForces(true); // with the second half-kick
-    time_ += dt;
+    else if (!computeForces(true, true))
+    {
+        rebuild();
+        computeForces(true);
+    }
+    time_ += s_.dt;
     ++step_;
 }
 

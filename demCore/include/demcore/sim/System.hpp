@@ -94,10 +94,18 @@ public:
 
 private:
     //- Forces and torques of the current state; kick: also the second
-    //  half-kick of velocity Verlet, fused into the per-particle pass
-    void computeForces(bool kick);
-    template<bool Rotating> void forcesFor(bool kick, bool tangential, bool rollTorsion, bool bridge);
-    template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating> void forcesAs(bool kick);
+    //  half-kick of velocity Verlet, fused into the per-particle pass.
+    //  drift: first the first half-kick and drift (each thread its own
+    //  ranges) and the list check, in the same parallel region; returns
+    //  false, with no forces computed, when a particle moved more than
+    //  skin/2 since the build (the caller rebuilds and calls again)
+    bool computeForces(bool kick, bool drift = false);
+    template<bool Rotating> bool forcesFor(bool kick, bool drift, bool tangential, bool rollTorsion, bool bridge);
+    template<bool Tangential, bool RollTorsion, bool Bridge, bool Rotating> bool forcesAs(bool kick, bool drift);
+    //- First half-kick and drift of particles [from, to) (kind 2: the exact
+    //  rotation); returns the largest squared displacement since the list
+    //  build (listed: else 0)
+    double drift(std::size_t from, std::size_t to, bool listed);
     //- Force and torque on particle i: gravity + its pair records + its
     //  walls; with kick, its second half-kick. accumulated: the j side is
     //  in jSum_ (else it is read from the records)
@@ -124,7 +132,8 @@ private:
     std::vector<std::vector<std::size_t>> waiting_; //!< per range: its particles that wait
     std::vector<std::size_t> splits_;  //!< thread t: particles [splits_[t], splits_[t+1])
     std::vector<double> loopTime_;     //!< per range: wall time of its block loop, last step
-    std::vector<double> smoothedTime_; //!< per thread: loop time, smoothed over steps
+    std::vector<double> smoothedTime_; //!< per range: loop time, smoothed over steps
+    std::vector<double> maxDisp2_;     //!< per range: largest squared displacement since the build
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
