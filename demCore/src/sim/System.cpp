@@ -127,11 +127,13 @@ bool System::forcesAs(bool kick, bool drift)
     waiting_.resize(nt);
     balanceThreads(nt);
     maxDisp2_.assign(nt, 0.0);
+    ownSide_.resize(n);
+    crossJ_.resize(list_.pairs().size());
     const double half = 0.5*s_.skin;
     bool moved = false;
     #pragma omp parallel num_threads(s_.threads)
     {
-        // nt ranges of whole blocks (splits_), range r run by thread r (by
+        // nt ranges of whole blocks (loops_), range r run by thread r (by
         // threads r, r + team, ... should OpenMP give a smaller team): the
         // kernel is then called on the same pair ranges for any thread
         // count, so the same pairs fall in its vector body and its scalar
@@ -146,7 +148,11 @@ bool System::forcesAs(bool kick, bool drift)
         bool skip = false;
         if (drift)
         {
-            for (std::size_t r = t; r < nt; r += team) maxDisp2_[r] = this->drift(splits_[r], splits_[r + 1], true);
+            // (drift ranges: balanced on their own, see balanceThreads)
+            const double driftStart = wallClock();
+            for (std::size_t r = t; r < nt; r += team)
+                maxDisp2_[r] = this->drift(drifts_.bounds[r], drifts_.bounds[r + 1], true);
+            if (team == nt) drifts_.time[t] = wallClock() - driftStart;
             #pragma omp barrier
             double maxDisp2 = 0.0;
             for (const double m : maxDisp2_) maxDisp2 = std::max(maxDisp2, m);
@@ -161,7 +167,7 @@ bool System::forcesAs(bool kick, bool drift)
             for (std::size_t r = t; r < nt; r += team)
             {
             const double loopStart = wallClock();
-            const std::size_t begin = splits_[r], end = splits_[r + 1];
+            const std::size_t begin = loops_.bounds[r], end = loops_.bounds[r + 1];
             // Blocks of particles: the kernel on the pairs whose first particle
             // is in the block, then the sums of the block's particles while their
             // records are still in cache. A particle can be summed once every
@@ -187,74 +193,122 @@ bool System::forcesAs(bool kick, bool drift)
                 for (std::size_t k = kb; k < ke; ++k)
                 {
                     const std::size_t j = std::size_t(J[k]);
-                    if (j >= end || minFirst_[j] < begin) continue;
-                    jSum_[j].force += rec.forceOnJ(k);
-                    jSum_[j].torque += rec.torqueOnJ(k);
+                    const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
+                    if (j >= end || minFirst_[j] < begin) crossJ_[k] = side; // j waits: kept for it, one line
+                    else
+                    {
+                        jSum_[j].force += side.force;
+                        jSum_[j].torque += side.torque;
+                    }
                 }
                 for (std::size_t i = b; i < e; ++i)
                 {
-                    if (minFirst_[i] < begin) deferred.push_back(i);
-                    else sumParticle(i, kick, true);
+                    const JSum own = firstSide(i);
+                    if (minFirst_[i] < begin)
+                    {
+                        ownSide_[i] = own;
+                        deferred.push_back(i);
+                    }
+                    else finishParticle(i, own, jSum_[i], kick);
                 }
             }
-            loopTime_[r] = wallClock() - loopStart;
+            loops_.time[r] = wallClock() - loopStart;
             }
             #pragma omp barrier
-            // the waiting particles: the lists one after the other, each thread
-            // an equal share
+            // the waiting particles: the lists one after the other, each
+            // thread a contiguous share (balanced on its time: the costs of
+            // the particles differ; chunks handed out on demand were slower,
+            // the threads then write next to each other)
+            const double postStart = wallClock();
             std::size_t total = 0;
             for (std::size_t q = 0; q < nt; ++q) total += waiting_[q].size();
+            const bool own = team == nt;
+            const std::size_t from = own ? total*posts_.bounds[t]/postResolution : total*t/team;
+            const std::size_t to = own ? total*posts_.bounds[t + 1]/postResolution : total*(t + 1)/team;
             std::size_t q = 0, offset = 0;
-            for (std::size_t a = total*t/team; a < total*(t + 1)/team; ++a)
+            for (std::size_t a = from; a < to; ++a)
             {
                 while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
-                sumParticle(waiting_[q][a - offset], kick, false);
+                // its j side: the same sum in the same order as jSum_ would
+                // hold (ascending pair index, from zero)
+                const std::size_t i = waiting_[q][a - offset];
+                JSum side;
+                for (std::size_t s2 = list_.secondBegin(i); s2 < list_.secondBegin(i + 1); ++s2)
+                {
+                    const JSum& c = crossJ_[std::size_t(second[s2])];
+                    side.force += c.force;
+                    side.torque += c.torque;
+                }
+                finishParticle(i, ownSide_[i], side, kick);
             }
+            if (own) posts_.time[t] = wallClock() - postStart;
         }
     }
     return !moved;
 }
 
+void System::Balance::reset(std::vector<std::size_t> b, std::size_t stepSize)
+{
+    bounds = std::move(b);
+    time.assign(bounds.size() - 1, 0.0);
+    smoothed.assign(bounds.size() - 1, 0.0);
+    step = stepSize;
+}
+
+void System::Balance::rebalance()
+{
+    for (std::size_t t = 0; t < time.size(); ++t)
+        smoothed[t] = smoothed[t] > 0.0 ? 0.75*smoothed[t] + 0.25*time[t] : time[t];
+    for (std::size_t t = 1; t < time.size(); ++t)
+    {
+        double& below = smoothed[t - 1];
+        double& above = smoothed[t];
+        const double stepBelow = below*double(step)/double(std::max<std::size_t>(1, bounds[t] - bounds[t - 1]));
+        const double stepAbove = above*double(step)/double(std::max<std::size_t>(1, bounds[t + 1] - bounds[t]));
+        if (below - above > stepBelow && bounds[t] >= bounds[t - 1] + 2*step)
+        {
+            bounds[t] -= step;
+            below -= stepBelow;
+            above += stepBelow;
+        }
+        else if (above - below > stepAbove && bounds[t] + 2*step <= bounds[t + 1])
+        {
+            bounds[t] += step;
+            above -= stepAbove;
+            below += stepAbove;
+        }
+    }
+}
+
 void System::balanceThreads(std::size_t nt)
 {
-    // Thread ranges: whole blocks. A new particle or thread count starts
-    // from the cost split; then a boundary moves by one block towards the
-    // thread that finishes its block loop earlier, on smoothed loop times,
-    // and only when the difference exceeds one block's time (else the move
-    // would make it worse, and a block that changes thread every step drags
-    // its particles' and pairs' cache lines from core to core). The splits
-    // outlive list builds: particles keep their indices. Only the timing
-    // depends on this: no result does.
+    // Three splits between the threads, each phase ending at a barrier, so
+    // each balanced on its own times (only the timing depends on them: no
+    // result does):
+    // - the force ranges: whole blocks, starting from the cost split. They
+    //   outlive list builds (particles keep their indices).
+    // - the drift: any particle split (it starts from the force ranges,
+    //   which keep the particles in the cache of the thread that uses them
+    //   next; a range whose waiting particles are summed after its loop has
+    //   more particles, so a longer drift, and gives some away).
+    // - the waiting particles: shares of the list, in 1/1024ths.
     const std::size_t n = p_.size();
-    if (splits_.size() != nt + 1 || splits_.back() != n)
+    if (loops_.bounds.size() != nt + 1 || loops_.bounds.back() != n)
     {
-        splits_.resize(nt + 1);
-        for (std::size_t t = 0; t <= nt; ++t) splits_[t] = blockSplit(t, nt);
-        loopTime_.assign(nt, 0.0);
-        smoothedTime_.assign(nt, 0.0);
+        std::vector<std::size_t> b(nt + 1), shares(nt + 1);
+        for (std::size_t t = 0; t <= nt; ++t)
+        {
+            b[t] = blockSplit(t, nt);
+            shares[t] = postResolution*t/nt;
+        }
+        loops_.reset(b, sumBlock);
+        drifts_.reset(b, 32);
+        posts_.reset(shares, 8);
         return;
     }
-    for (std::size_t t = 0; t < nt; ++t)
-        smoothedTime_[t] = smoothedTime_[t] > 0.0 ? 0.75*smoothedTime_[t] + 0.25*loopTime_[t] : loopTime_[t];
-    for (std::size_t t = 1; t < nt; ++t)
-    {
-        double& below = smoothedTime_[t - 1];
-        double& above = smoothedTime_[t];
-        const double blockBelow = below*double(sumBlock)/double(std::max<std::size_t>(1, splits_[t] - splits_[t - 1]));
-        const double blockAbove = above*double(sumBlock)/double(std::max<std::size_t>(1, splits_[t + 1] - splits_[t]));
-        if (below - above > blockBelow && splits_[t] >= splits_[t - 1] + 2*sumBlock)
-        {
-            splits_[t] -= sumBlock;
-            below -= blockBelow;
-            above += blockBelow;
-        }
-        else if (above - below > blockAbove && splits_[t] + 2*sumBlock <= splits_[t + 1])
-        {
-            splits_[t] += sumBlock;
-            above -= blockAbove;
-            below += blockAbove;
-        }
-    }
+    loops_.rebalance();
+    drifts_.rebalance();
+    posts_.rebalance();
 }
 
 std::size_t System::blockSplit(std::size_t t, std::size_t nt) const
@@ -272,20 +326,16 @@ std::size_t System::blockSplit(std::size_t t, std::size_t nt) const
     return b;
 }
 
-void System::sumParticle(std::size_t i, bool kick, bool accumulated)
+System::JSum System::firstSide(std::size_t i)
 {
-    Vec3* force = p_.f.data();
-    Vec3* torque = p_.t.data();
-    if (p_.kind[i] != Free) { force[i] = Vec3{}; torque[i] = Vec3{}; return; }
-    const PairRecords& rec = records_;
-    // the order of the sums is fixed: (gravity, pairs where i is first,
-    // walls) + (pairs where i is second), two independent chains of adds
+    if (p_.kind[i] != Free) return JSum{};
+    // the order of the sums is fixed: gravity, pairs where i is first, walls
     Vec3 F = p_.mass[i]*s_.gravity, T;
     const std::size_t kEnd = list_.firstBegin(i + 1);
     for (std::size_t k = list_.firstBegin(i); k < kEnd; ++k)
     {
-        F += rec.force(k);
-        T += rec.torqueI(k);
+        F += records_.force(k);
+        T += records_.torqueI(k);
     }
     const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
     const double Ri = p_.radius[i];
@@ -319,22 +369,15 @@ void System::sumParticle(std::size_t i, bool kick, bool accumulated)
         F += cf.force;
         T += cf.torqueI;
     }
-    Vec3 Fj = jSum_[i].force, Tj = jSum_[i].torque;
-    if (!accumulated)
-    {
-        const std::int32_t* jl = list_.secondPairs().data();
-        const std::size_t sEnd = list_.secondBegin(i + 1);
-        for (std::size_t s = list_.secondBegin(i); s < sEnd; ++s)
-        {
-            const std::size_t k = std::size_t(jl[s]);
-            Fj += rec.forceOnJ(k);
-            Tj += rec.torqueOnJ(k);
-        }
-    }
-    F += Fj;
-    T += Tj;
-    force[i] = F;
-    torque[i] = T;
+    return JSum{F, T};
+}
+
+void System::finishParticle(std::size_t i, const JSum& own, const JSum& jSide, bool kick)
+{
+    if (p_.kind[i] != Free) { p_.f[i] = Vec3{}; p_.t[i] = Vec3{}; return; }
+    const Vec3 F = own.force + jSide.force, T = own.torque + jSide.torque;
+    p_.f[i] = F;
+    p_.t[i] = T;
     if (kick)
     {
         const double h = 0.5*s_.dt;

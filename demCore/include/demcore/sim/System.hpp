@@ -21,6 +21,7 @@
 #include "demcore/neighbours/NeighbourList.hpp"
 #include "demcore/sim/PairKernel.hpp"
 #include "demcore/particles/ParticleSet.hpp"
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -106,13 +107,17 @@ private:
     //  rotation); returns the largest squared displacement since the list
     //  build (listed: else 0)
     double drift(std::size_t from, std::size_t to, bool listed);
-    //- Force and torque on particle i: gravity + its pair records + its
-    //  walls; with kick, its second half-kick. accumulated: the j side is
-    //  in jSum_ (else it is read from the records)
-    void sumParticle(std::size_t i, bool kick, bool accumulated);
+    struct JSum { Vec3 force, torque; }; //!< one 48-byte record: one cache miss per update
+    //- Particle i's own side: gravity + the records where it is first + its
+    //  walls, in this order (summed right after its block's kernel)
+    JSum firstSide(std::size_t i);
+    //- Force and torque on particle i: its own side + its j side (two
+    //  independent sums, as one particle's sum in a fixed order); with kick,
+    //  its second half-kick
+    void finishParticle(std::size_t i, const JSum& own, const JSum& jSide, bool kick);
     //- First particle of thread t's range of whole blocks (of nt threads)
     std::size_t blockSplit(std::size_t t, std::size_t nt) const;
-    //- Thread ranges for this step (splits_), balanced on the last step's times
+    //- Thread ranges for this step (loops_, drifts_, posts_), balanced on the last step's times
     void balanceThreads(std::size_t nt);
     //- Particles per block of the fused kernel-and-sum pass (a block's
     //  records, ~4 pairs per particle, stay in the L2 cache until summed)
@@ -125,15 +130,33 @@ private:
     Settings s_;
     NeighbourList list_;
     ImageTable imageTable_;
-    struct JSum { Vec3 force, torque; }; //!< one 48-byte record: one cache miss per update
     std::vector<JSum> jSum_;           //!< j-side sums of the particles that do not wait
+    std::vector<JSum> ownSide_;        //!< own side of the particles that wait
+    std::vector<JSum> crossJ_;         //!< per pair whose j waits: j's side of its record (one line, not six arrays)
     std::vector<std::size_t> minFirst_; //!< smallest first index of a particle's second pairs
     std::size_t minFirstRevision_ = std::size_t(-1);
     std::vector<std::vector<std::size_t>> waiting_; //!< per range: its particles that wait
-    std::vector<std::size_t> splits_;  //!< thread t: particles [splits_[t], splits_[t+1])
-    std::vector<double> loopTime_;     //!< per range: wall time of its block loop, last step
-    std::vector<double> smoothedTime_; //!< per range: loop time, smoothed over steps
+    //- Boundaries of ranges, one per thread, over [0, bounds.back()],
+    //  balanced on measured times: a boundary moves by one step towards the
+    //  range that finished earlier, on smoothed times, and only when the
+    //  difference exceeds one step's time (so a move never makes it worse,
+    //  and no step of work bounces between cores from step to step)
+    struct Balance
+    {
+        std::vector<std::size_t> bounds;
+        std::vector<double> time;     //!< per range: wall time, last step
+        std::vector<double> smoothed; //!< per range: wall time, smoothed over steps
+        std::size_t step = 1;
+        void reset(std::vector<std::size_t> b, std::size_t stepSize);
+        void rebalance();
+    };
+    Balance loops_;  //!< range r: particles [bounds[r], bounds[r+1]), whole blocks, its kernel and sums
+    Balance drifts_; //!< thread t drifts particles [bounds[t], bounds[t+1])
+    Balance posts_;  //!< thread t sums the waiting particles [bounds[t], bounds[t+1]) (in 1/postResolution)
+    static constexpr std::size_t postResolution = 1024;
     std::vector<double> maxDisp2_;     //!< per range: largest squared displacement since the build
+    //- The next waiting particle to hand out (on the heap: System stays movable)
+    std::unique_ptr<std::atomic<std::size_t>> postCursor_ = std::make_unique<std::atomic<std::size_t>>(0);
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
