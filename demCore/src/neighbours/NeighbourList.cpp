@@ -120,8 +120,17 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
 #ifdef _OPENMP
     nt = std::max(1, threads);
 #endif
-    std::vector<std::vector<Pair>> part(nt);
-    std::vector<std::vector<WallPair>> wallPart(nt);
+    // (the buffers of the parts and of the new table are kept from build to
+    // build: their capacity stays, no allocation and no page faults)
+    std::vector<std::vector<Pair>>& part = parts_;
+    std::vector<std::vector<WallPair>>& wallPart = wallParts_;
+    part.resize(std::size_t(nt));
+    wallPart.resize(std::size_t(nt));
+    for (int r = 0; r < nt; ++r)
+    {
+        part[std::size_t(r)].clear();
+        wallPart[std::size_t(r)].clear();
+    }
     const auto& walls = d.walls();
     const PairTable& old = pairs_;
     const std::vector<WallPair>& oldW = walls_;
@@ -200,19 +209,26 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
             }
         }
         }
+        // 4. the parts joined in order, each copied by the thread that found it
+        #pragma omp barrier
+        #pragma omp single
+        {
+            std::size_t np = 0;
+            for (int r = 0; r < nt; ++r) np += part[std::size_t(r)].size();
+            spare_.resize(np);
+            spareWalls_.clear();
+            for (int r = 0; r < nt; ++r)
+                spareWalls_.insert(spareWalls_.end(), wallPart[std::size_t(r)].begin(), wallPart[std::size_t(r)].end());
+        } // (a barrier)
+        for (int r = t; r < nt; r += team)
+        {
+            std::size_t k = 0;
+            for (int q = 0; q < r; ++q) k += part[std::size_t(q)].size();
+            for (const Pair& q : part[std::size_t(r)]) spare_.set(k++, q);
+        }
     }
-    PairTable pairs;
-    std::vector<WallPair> wallPairs;
-    std::size_t np = 0, nw = 0;
-    for (int t = 0; t < nt; ++t) { np += part[t].size(); nw += wallPart[t].size(); }
-    pairs.resize(np);
-    wallPairs.reserve(nw);
-    std::size_t k = 0;
-    for (int t = 0; t < nt; ++t)
-    {
-        for (const Pair& q : part[t]) pairs.set(k++, q);
-        wallPairs.insert(wallPairs.end(), wallPart[t].begin(), wallPart[t].end());
-    }
+    PairTable& pairs = spare_;
+    std::vector<WallPair>& wallPairs = spareWalls_;
     std::swap(pairs_, pairs);
     walls_.swap(wallPairs);
     index(n);

@@ -75,6 +75,12 @@ private:
 
     PairTable pairs_;
     std::vector<WallPair> walls_;
+    // buffers of build(), kept for their capacity: the per-thread parts and
+    // the previous table and wall list (swapped with the new ones)
+    std::vector<std::vector<Pair>> parts_;
+    std::vector<std::vector<WallPair>> wallParts_;
+    PairTable spare_;
+    std::vector<WallPair> spareWalls_;
     std::vector<std::size_t> iStart_, jStart_, wStart_;
     std::vector<std::int32_t> jList_;
     std::vector<Vec3> xRef_;
