@@ -21,7 +21,6 @@
 #include "demcore/neighbours/NeighbourList.hpp"
 #include "demcore/sim/PairKernel.hpp"
 #include "demcore/particles/ParticleSet.hpp"
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -155,8 +154,6 @@ private:
     Balance posts_;  //!< thread t sums the waiting particles [bounds[t], bounds[t+1]) (in 1/postResolution)
     static constexpr std::size_t postResolution = 1024;
     std::vector<double> maxDisp2_;     //!< per range: largest squared displacement since the build
-    //- The next waiting particle to hand out (on the heap: System stays movable)
-    std::unique_ptr<std::atomic<std::size_t>> postCursor_ = std::make_unique<std::atomic<std::size_t>>(0);
     PairRecords records_;
     std::vector<PairForce> wf_;
     double time_ = 0.0;
