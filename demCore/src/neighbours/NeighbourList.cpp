@@ -44,20 +44,6 @@ void NeighbourList::restore(std::vector<Pair> pairs, std::vector<WallPair> wallP
     index(n);
 }
 
-double NeighbourList::maxDisplacement2(const ParticleSet& p, int threads) const
-{
-    if (xRef_.size() != p.size()) return 1e300;
-    double m = 0.0;
-    const long n = long(p.size());
-    #pragma omp parallel for num_threads(threads) reduction(max:m) schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        if (p.kind[i] == FixedAtRest) continue;
-        m = std::max(m, norm2(p.x[i] - xRef_[i]));
-    }
-    return m;
-}
-
 void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRange, int threads,
                           double bridgedRange)
 {
@@ -147,66 +133,67 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
         // a smaller team than asked for: every part is searched)
         for (int r = t; r < nt; r += team)
         {
-        const std::size_t b = n*std::size_t(r)/std::size_t(nt), e = n*std::size_t(r + 1)/std::size_t(nt);
-        auto& out = part[r];
-        auto& wout = wallPart[r];
-        for (std::size_t i = b; i < e; ++i)
-        {
-            const Vec3 xi = p.x[i];
-            const double ri = p.radius[i];
-            const bool fixedI = p.kind[i] != Free;
-            long c[3];
-            cellOf(xi, c);
-            found.clear();
-            for (long dz = -1; dz <= 1; ++dz)
+            const std::size_t b = n*std::size_t(r)/std::size_t(nt), e = n*std::size_t(r + 1)/std::size_t(nt);
+            auto& out = part[r];
+            auto& wout = wallPart[r];
+            for (std::size_t i = b; i < e; ++i)
             {
-                const long cz = c[2] + dz;
-                if (cz < 0 || cz >= nc[2]) continue;
-                for (long dy = -1; dy <= 1; ++dy)
+                const Vec3 xi = p.x[i];
+                const double ri = p.radius[i];
+                const bool fixedI = p.kind[i] != Free;
+                long c[3];
+                cellOf(xi, c);
+                found.clear();
+                for (long dz = -1; dz <= 1; ++dz)
                 {
-                    const long cy = c[1] + dy;
-                    if (cy < 0 || cy >= nc[1]) continue;
-                    for (long dx = -1; dx <= 1; ++dx)
+                    const long cz = c[2] + dz;
+                    if (cz < 0 || cz >= nc[2]) continue;
+                    for (long dy = -1; dy <= 1; ++dy)
                     {
-                        const long cx = c[0] + dx;
-                        if (cx < 0 || cx >= nc[0]) continue;
-                        const long cell = (cz*nc[1] + cy)*nc[0] + cx;
-                        for (std::int32_t s = cellStart[cell]; s < cellStart[cell + 1]; ++s)
+                        const long cy = c[1] + dy;
+                        if (cy < 0 || cy >= nc[1]) continue;
+                        for (long dx = -1; dx <= 1; ++dx)
                         {
-                            const Point& q = pts[order[s]];
-                            if (std::size_t(q.owner) <= i) continue;
-                            if (fixedI && p.kind[q.owner] != Free) continue;
-                            const double sumR = ri + p.radius[q.owner];
-                            const double rc = sumR + searchRange, rn = sumR + extraRange;
-                            const double dist2 = norm2(xi - q.x);
-                            if (dist2 >= rc*rc) continue;
-                            found.push_back({Pair{std::int32_t(i), q.owner, q.image, ContactHistory{}}, dist2 < rn*rn});
+                            const long cx = c[0] + dx;
+                            if (cx < 0 || cx >= nc[0]) continue;
+                            const long cell = (cz*nc[1] + cy)*nc[0] + cx;
+                            for (std::int32_t s = cellStart[cell]; s < cellStart[cell + 1]; ++s)
+                            {
+                                const Point& q = pts[order[s]];
+                                if (std::size_t(q.owner) <= i) continue;
+                                if (fixedI && p.kind[q.owner] != Free) continue;
+                                const double sumR = ri + p.radius[q.owner];
+                                const double rc = sumR + searchRange, rn = sumR + extraRange;
+                                const double dist2 = norm2(xi - q.x);
+                                if (dist2 >= rc*rc) continue;
+                                found.push_back({Pair{std::int32_t(i), q.owner, q.image, ContactHistory{}},
+                                                 dist2 < rn*rn});
+                            }
                         }
                     }
                 }
-            }
-            // keep a deterministic order independent of the cell walk: by j
-            std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b)
-                      { return a.q.j < b.q.j || (a.q.j == b.q.j && a.q.image < b.q.image); });
-            for (Candidate& f : found)
-            {
-                // carry the history over from the previous list
-                if (i + 1 < iStart_.size())
-                    for (std::size_t o = iStart_[i]; o < iStart_[i + 1]; ++o)
-                        if (old.j[o] == f.q.j) { f.q.h = old.history(o); break; }
-                // beyond extraRange only a pair that holds a bridge can act
-                if (f.near || f.q.h.bridge != 0) out.push_back(f.q);
-            }
-            if (fixedI) continue;
-            for (std::size_t w = 0; w < walls.size(); ++w)
-            {
-                Vec3 nw;
-                if (walls[w].distance(xi, nw) - ri >= searchRange) continue;
-                WallPair wp{std::int32_t(i), std::int32_t(w), ContactHistory{}};
-                for (std::size_t o = wStart_[i]; o < wStart_[i + 1]; ++o)
-                    if (oldW[o].wall == wp.wall) { wp.h = oldW[o].h; break; }
-                wout.push_back(wp);
-            }
+                // keep a deterministic order independent of the cell walk: by j
+                std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b)
+                          { return a.q.j < b.q.j || (a.q.j == b.q.j && a.q.image < b.q.image); });
+                for (Candidate& f : found)
+                {
+                    // carry the history over from the previous list
+                    if (i + 1 < iStart_.size())
+                        for (std::size_t o = iStart_[i]; o < iStart_[i + 1]; ++o)
+                            if (old.j[o] == f.q.j) { f.q.h = old.history(o); break; }
+                    // beyond extraRange only a pair that holds a bridge can act
+                    if (f.near || f.q.h.bridge != 0) out.push_back(f.q);
+                }
+                if (fixedI) continue;
+                for (std::size_t w = 0; w < walls.size(); ++w)
+                {
+                    Vec3 nw;
+                    if (walls[w].distance(xi, nw) - ri >= searchRange) continue;
+                    WallPair wp{std::int32_t(i), std::int32_t(w), ContactHistory{}};
+                    for (std::size_t o = wStart_[i]; o < wStart_[i + 1]; ++o)
+                        if (oldW[o].wall == wp.wall) { wp.h = oldW[o].h; break; }
+                    wout.push_back(wp);
+                }
         }
         }
         // 4. the parts joined in order, each copied by the thread that found it
@@ -218,19 +205,20 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
             spare_.resize(np);
             spareWalls_.clear();
             for (int r = 0; r < nt; ++r)
-                spareWalls_.insert(spareWalls_.end(), wallPart[std::size_t(r)].begin(), wallPart[std::size_t(r)].end());
+            {
+                const auto& partWalls = wallPart[std::size_t(r)];
+                spareWalls_.insert(spareWalls_.end(), partWalls.begin(), partWalls.end());
+            }
         } // (a barrier)
         for (int r = t; r < nt; r += team)
         {
             std::size_t k = 0;
             for (int q = 0; q < r; ++q) k += part[std::size_t(q)].size();
-            for (const Pair& q : part[std::size_t(r)]) spare_.set(k++, q);
+            for (const Pair& pair : part[std::size_t(r)]) spare_.set(k++, pair);
         }
     }
-    PairTable& pairs = spare_;
-    std::vector<WallPair>& wallPairs = spareWalls_;
-    std::swap(pairs_, pairs);
-    walls_.swap(wallPairs);
+    std::swap(pairs_, spare_);
+    walls_.swap(spareWalls_);
     index(n);
     xRef_ = p.x;
     ++builds_;

@@ -74,8 +74,8 @@ void System::rebuild()
     // already holds: listed up to the bridge range only then
     const double bridged = std::max(law_.interactionRange(), wallLaw_.interactionRange()) + s_.skin;
     list_.build(p_, *domain_, s_.skin, s_.threads, bridged);
-    // records are indexed by the new list: start from zero (the kernel
-    // skips clearing records that are already clear)
+    // records are indexed by the new list: start from zero (nothing stale
+    // is read before the next force evaluation writes them all)
     records_.reset(list_.pairs().size());
     wf_.assign(list_.wallPairs().size(), PairForce{});
     forceRebuild_ = false;
@@ -125,7 +125,7 @@ bool System::forcesAs(bool kick, bool drift)
     }
     const std::size_t nt = std::size_t(std::max(1, s_.threads));
     waiting_.resize(nt);
-    balanceThreads(nt);
+    initialiseSplits(nt);
     maxDisp2_.assign(nt, 0.0);
     ownSide_.resize(n);
     crossJ_.resize(list_.pairs().size());
@@ -148,7 +148,7 @@ bool System::forcesAs(bool kick, bool drift)
         bool skip = false;
         if (drift)
         {
-            // (drift ranges: balanced on their own, see balanceThreads)
+            // (drift ranges: balanced on their own, see initialiseSplits)
             const double driftStart = wallClock();
             for (std::size_t r = t; r < nt; r += team)
                 maxDisp2_[r] = this->drift(drifts_.bounds[r], drifts_.bounds[r + 1], true);
@@ -166,53 +166,52 @@ bool System::forcesAs(bool kick, bool drift)
             const PairRecords& rec = records_;
             for (std::size_t r = t; r < nt; r += team)
             {
-            const double loopStart = wallClock();
-            const std::size_t begin = loops_.bounds[r], end = loops_.bounds[r + 1];
-            // Blocks of particles: the kernel on the pairs whose first particle
-            // is in the block, then the sums of the block's particles while their
-            // records are still in cache. A particle can be summed once every
-            // pair it is second in has been evaluated: pairs of earlier particles
-            // of this range are; a particle with a pair from another range (its
-            // smallest first index, the first of its second pairs, is below
-            // begin) waits for the barrier. Such a particle is also the only
-            // kind another range's kernel reads, so no velocity is kicked before
-            // every pair has read it. The sums do not depend on when they run.
-            // The j side of a particle that does not wait is accumulated as the
-            // block's pairs come (ascending pair index: the order in which the
-            // waiting ones read their records), into a small array that stays
-            // in cache, instead of reading the scattered records of its pairs.
-            std::vector<std::size_t>& deferred = waiting_[r];
-            deferred.clear();
-            for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
-            for (std::size_t b = begin; b < end; b += sumBlock)
-            {
-                const std::size_t e = std::min(end, b + sumBlock);
-                const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
-                evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(), records_,
-                                                                         kb, ke);
-                for (std::size_t k = kb; k < ke; ++k)
+                const double loopStart = wallClock();
+                const std::size_t begin = loops_.bounds[r], end = loops_.bounds[r + 1];
+                // Blocks of particles: the kernel on the pairs whose first particle is in the
+                // block, then the sums of the block's particles while their records are still in
+                // cache. A particle can be summed once every pair it is second in has been
+                // evaluated: pairs of earlier particles of this range are; a particle with a
+                // pair from another range (its smallest first index, the first of its second
+                // pairs, is below begin) waits for the barrier. Such a particle is also the only
+                // kind another range's kernel reads, so no velocity is kicked before every pair
+                // has read it. The sums do not depend on when they run. The j side of a particle
+                // that does not wait is accumulated as the block's pairs come (ascending pair
+                // index: the order in which the waiting ones read their records), into a small
+                // array that stays in cache, instead of reading the scattered records of its
+                // pairs.
+                std::vector<std::size_t>& deferred = waiting_[r];
+                deferred.clear();
+                for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
+                for (std::size_t b = begin; b < end; b += sumBlock)
                 {
-                    const std::size_t j = std::size_t(J[k]);
-                    const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
-                    if (j >= end || minFirst_[j] < begin) crossJ_[k] = side; // j waits: kept for it, one line
-                    else
+                    const std::size_t e = std::min(end, b + sumBlock);
+                    const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
+                    evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(),
+                                                                             records_, kb, ke);
+                    for (std::size_t k = kb; k < ke; ++k)
                     {
-                        jSum_[j].force += side.force;
-                        jSum_[j].torque += side.torque;
+                        const std::size_t j = std::size_t(J[k]);
+                        const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
+                        if (j >= end || minFirst_[j] < begin) crossJ_[k] = side; // j waits: kept for it, one line
+                        else
+                        {
+                            jSum_[j].force += side.force;
+                            jSum_[j].torque += side.torque;
+                        }
+                    }
+                    for (std::size_t i = b; i < e; ++i)
+                    {
+                        const JSum own = firstSide(i);
+                        if (minFirst_[i] < begin)
+                        {
+                            ownSide_[i] = own;
+                            deferred.push_back(i);
+                        }
+                        else finishParticle(i, own, jSum_[i], kick);
                     }
                 }
-                for (std::size_t i = b; i < e; ++i)
-                {
-                    const JSum own = firstSide(i);
-                    if (minFirst_[i] < begin)
-                    {
-                        ownSide_[i] = own;
-                        deferred.push_back(i);
-                    }
-                    else finishParticle(i, own, jSum_[i], kick);
-                }
-            }
-            loops_.time[r] = wallClock() - loopStart;
+                loops_.time[r] = wallClock() - loopStart;
             }
             #pragma omp barrier
             // the waiting particles: the lists one after the other, each
@@ -280,11 +279,11 @@ void System::Balance::rebalance()
     }
 }
 
-void System::balanceThreads(std::size_t nt)
+void System::initialiseSplits(std::size_t nt)
 {
     // Three splits between the threads, each phase ending at a barrier, so
-    // each balanced on its own times (only the timing depends on them: no
-    // result does):
+    // each balanced on its own times (rebalanceSplits; only the timing
+    // depends on them: no result does):
     // - the force ranges: whole blocks, starting from the cost split. They
     //   outlive list builds (particles keep their indices).
     // - the drift: any particle split (it starts from the force ranges,
@@ -293,19 +292,22 @@ void System::balanceThreads(std::size_t nt)
     //   more particles, so a longer drift, and gives some away).
     // - the waiting particles: shares of the list, in 1/1024ths.
     const std::size_t n = p_.size();
-    if (loops_.bounds.size() != nt + 1 || loops_.bounds.back() != n)
+    if (loops_.bounds.size() == nt + 1 && loops_.bounds.back() == n) return;
+    std::vector<std::size_t> b(nt + 1), shares(nt + 1);
+    for (std::size_t t = 0; t <= nt; ++t)
     {
-        std::vector<std::size_t> b(nt + 1), shares(nt + 1);
-        for (std::size_t t = 0; t <= nt; ++t)
-        {
-            b[t] = blockSplit(t, nt);
-            shares[t] = postResolution*t/nt;
-        }
-        loops_.reset(b, sumBlock);
-        drifts_.reset(b, 32);
-        posts_.reset(shares, 8);
-        return;
+        b[t] = blockSplit(t, nt);
+        shares[t] = postResolution*t/nt;
     }
+    loops_.reset(b, sumBlock);
+    drifts_.reset(b, 32);
+    posts_.reset(shares, 8);
+}
+
+void System::rebalanceSplits()
+{
+    // on the last step's times, once per step (a step that rebuilds its
+    // list evaluates the forces twice, with no new times in between)
     loops_.rebalance();
     drifts_.rebalance();
     posts_.rebalance();
@@ -419,16 +421,16 @@ void System::step()
     // check, the forces and the second half-kick. When a particle moved
     // more than skin/2 the list is rebuilt on the drifted state and the
     // forces follow in a second region.
-    if (!list_.covers(p_.size()) || forceRebuild_)
+    const bool listed = list_.covers(p_.size()) && !forceRebuild_;
+    if (listed) rebalanceSplits();
+    else
     {
         const long n = long(p_.size());
         #pragma omp parallel for num_threads(s_.threads) schedule(static)
         for (long b = 0; b < n; b += long(sumBlock))
             drift(std::size_t(b), std::size_t(std::min(n, b + long(sumBlock))), false);
-        rebuild();
-        computeForces(true);
     }
-    else if (!computeForces(true, true))
+    if (!listed || !computeForces(true, true))
     {
         rebuild();
         computeForces(true);

@@ -46,8 +46,6 @@ public:
 
     //- Position of particle i at the last build
     const Vec3& reference(std::size_t i) const { return xRef_[i]; }
-    //- Largest squared displacement of a particle since the last build
-    double maxDisplacement2(const ParticleSet& p, int threads) const;
 
     PairTable& pairs() { return pairs_; }
     const PairTable& pairs() const { return pairs_; }

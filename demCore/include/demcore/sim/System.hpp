@@ -116,8 +116,11 @@ private:
     void finishParticle(std::size_t i, const JSum& own, const JSum& jSide, bool kick);
     //- First particle of thread t's range of whole blocks (of nt threads)
     std::size_t blockSplit(std::size_t t, std::size_t nt) const;
-    //- Thread ranges for this step (loops_, drifts_, posts_), balanced on the last step's times
-    void balanceThreads(std::size_t nt);
+    //- The thread splits (loops_, drifts_, posts_) for nt threads, made
+    //  when there are none for this thread and particle count
+    void initialiseSplits(std::size_t nt);
+    //- Each split moved on the last step's times
+    void rebalanceSplits();
     //- Particles per block of the fused kernel-and-sum pass (a block's
     //  records, ~4 pairs per particle, stay in the L2 cache until summed)
     static constexpr std::size_t sumBlock = 256;
