@@ -25,13 +25,6 @@ void NeighbourList::index(std::size_t n)
     for (const auto i : pairs_.i) ++iStart_[std::size_t(i) + 1];
     for (std::size_t i = 0; i < n; ++i) iStart_[i + 1] += iStart_[i];
 
-    jStart_.assign(n + 1, 0);
-    for (const auto j : pairs_.j) ++jStart_[std::size_t(j) + 1];
-    for (std::size_t i = 0; i < n; ++i) jStart_[i + 1] += jStart_[i];
-    jList_.resize(pairs_.size());
-    std::vector<std::size_t> fill(jStart_.begin(), jStart_.end() - 1);
-    for (std::size_t p = 0; p < pairs_.size(); ++p) jList_[fill[std::size_t(pairs_.j[p])]++] = std::int32_t(p);
-
     wStart_.assign(n + 1, 0);
     for (const auto& q : walls_) ++wStart_[q.i + 1];
     for (std::size_t i = 0; i < n; ++i) wStart_[i + 1] += wStart_[i];

@@ -1,6 +1,10 @@
 #include "demcore/sim/System.hpp"
 #include <chrono>
 #include <cmath>
+#include <thread>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -10,6 +14,13 @@ namespace demcore
 
 namespace
 {
+inline void cpuRelax()
+{
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_pause();
+#endif
+}
+
 inline double wallClock()
 {
 #ifdef _OPENMP
@@ -108,27 +119,17 @@ bool System::forcesAs(bool kick, bool drift)
 {
     const PairKernelInput in{p_.x.data(), p_.v.data(), p_.w.data(), p_.radius.data(), s_.dt};
     const std::size_t n = p_.size();
-    jSum_.resize(n);
-    const std::int64_t* first = list_.pairs().i.data();
-    const std::int32_t* second = list_.secondPairs().data();
-    if (minFirstRevision_ != list_.revision() || minFirst_.size() != n)
-    {
-        // per particle: the smallest first index of its second pairs (the
-        // first of them; n when it has none)
-        minFirst_.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const std::size_t s0 = list_.secondBegin(i);
-            minFirst_[i] = s0 < list_.secondBegin(i + 1) ? std::size_t(first[second[s0]]) : n;
-        }
-        minFirstRevision_ = list_.revision();
-    }
+    jSum_.resize(n); // zero between evaluations: each particle's is cleared once it is used
     const std::size_t nt = std::size_t(std::max(1, s_.threads));
-    waiting_.resize(nt);
+    reaching_.resize(nt);
+    if (evaluatedCount_ != nt)
+    {
+        evaluated_.reset(new Evaluated[nt]);
+        evaluatedCount_ = nt;
+    }
+    const std::uint64_t evaluation = ++evaluation_;
     initialiseSplits(nt);
     maxDisp2_.assign(nt, 0.0);
-    ownSide_.resize(n);
-    crossJ_.resize(list_.pairs().size());
     const double half = 0.5*s_.skin;
     bool moved = false;
     #pragma omp parallel num_threads(s_.threads)
@@ -166,35 +167,93 @@ bool System::forcesAs(bool kick, bool drift)
             const PairRecords& rec = records_;
             for (std::size_t r = t; r < nt; r += team)
             {
-                const double loopStart = wallClock();
                 const std::size_t begin = loops_.bounds[r], end = loops_.bounds[r + 1];
+                auto kernel = [&](std::size_t b)
+                {
+                    evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(
+                        law_, in, imageTable_, list_.pairs(), records_, list_.firstBegin(b),
+                        list_.firstBegin(std::min(end, b + sumBlock)));
+                };
                 // Blocks of particles: the kernel on the pairs whose first particle is in the
                 // block, then the sums of the block's particles while their records are still in
-                // cache. A particle can be summed once every pair it is second in has been
-                // evaluated: pairs of earlier particles of this range are; a particle with a
-                // pair from another range (its smallest first index, the first of its second
-                // pairs, is below begin) waits for the barrier. Such a particle is also the only
-                // kind another range's kernel reads, so no velocity is kicked before every pair
-                // has read it. The sums do not depend on when they run. The j side of a particle
-                // that does not wait is accumulated as the block's pairs come (ascending pair
-                // index: the order in which the waiting ones read their records), into a small
-                // array that stays in cache, instead of reading the scattered records of its
-                // pairs.
-                std::vector<std::size_t>& deferred = waiting_[r];
-                deferred.clear();
-                for (std::size_t i = begin; i < end; ++i) jSum_[i] = JSum{};
-                for (std::size_t b = begin; b < end; b += sumBlock)
+                // cache. A particle is summed once every pair it is second in has been evaluated
+                // (j > i in every pair: those of earlier blocks) and added to its j side, in
+                // ascending pair index for any split: its j side (jSum_) gets first the pairs of
+                // earlier ranges, then those of its own. So an earlier range's blocks whose
+                // pairs reach this range come first there ("reaching blocks": their kernel, then
+                // their j sides for the later ranges), and this range adds to any j side only
+                // once every earlier range has done so; it evaluates the kernel of its next
+                // blocks while it waits. Also: an earlier range's kernel reads a particle of
+                // this one only in a reaching block, so no velocity is kicked before every pair
+                // has read it.
+                ReachingBlocks& reach = reaching_[r];
+                if (reach.revision != list_.revision() || reach.begin != begin || reach.end != end)
                 {
-                    const std::size_t e = std::min(end, b + sumBlock);
-                    const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
-                    evaluatePairs<Tangential, RollTorsion, Bridge, Rotating>(law_, in, imageTable_, list_.pairs(),
-                                                                             records_, kb, ke);
+                    reach.starts.clear();
+                    for (std::size_t b = begin; b < end; b += sumBlock)
+                    {
+                        const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(std::min(end, b + sumBlock));
+                        for (std::size_t k = kb; k < ke; ++k)
+                            if (std::size_t(J[k]) >= end) { reach.starts.push_back(b); break; }
+                    }
+                    reach.revision = list_.revision();
+                    reach.begin = begin;
+                    reach.end = end;
+                }
+                const double loopStart = wallClock();
+                double waited = 0.0;
+                for (const std::size_t b : reach.starts) kernel(b);
+                auto earlierDone = [&]()
+                {
+                    for (std::size_t q = 0; q < r; ++q)
+                        if (evaluated_[q].evaluation.load(std::memory_order_acquire) != evaluation) return false;
+                    return true;
+                };
+                // while an earlier range has not added its reaching blocks: the next blocks' kernel
+                std::size_t ahead = begin, nextReaching = 0;
+                while (ahead < end && !earlierDone())
+                {
+                    if (nextReaching < reach.starts.size() && reach.starts[nextReaching] == ahead) ++nextReaching;
+                    else kernel(ahead);
+                    ahead += sumBlock;
+                }
+                if (ahead >= end && r > 0)
+                {
+                    const double waitStart = wallClock();
+                    for (unsigned spins = 0; !earlierDone(); ++spins)
+                        if (spins < 4096) cpuRelax();
+                        else std::this_thread::yield();
+                    waited = wallClock() - waitStart;
+                }
+                // the j sides this range's reaching blocks give to later ranges
+                for (const std::size_t b : reach.starts)
+                {
+                    const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(std::min(end, b + sumBlock));
                     for (std::size_t k = kb; k < ke; ++k)
                     {
                         const std::size_t j = std::size_t(J[k]);
                         const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
-                        if (j >= end || minFirst_[j] < begin) crossJ_[k] = side; // j waits: kept for it, one line
-                        else
+                        if (j >= end)
+                        {
+                            jSum_[j].force += side.force;
+                            jSum_[j].torque += side.torque;
+                        }
+                    }
+                }
+                evaluated_[r].evaluation.store(evaluation, std::memory_order_release);
+                nextReaching = 0;
+                for (std::size_t b = begin; b < end; b += sumBlock)
+                {
+                    const std::size_t e = std::min(end, b + sumBlock);
+                    const bool reaching = nextReaching < reach.starts.size() && reach.starts[nextReaching] == b;
+                    if (reaching) ++nextReaching;
+                    else if (b >= ahead) kernel(b);
+                    const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(e);
+                    for (std::size_t k = kb; k < ke; ++k)
+                    {
+                        const std::size_t j = std::size_t(J[k]);
+                        const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
+                        if (j < end)
                         {
                             jSum_[j].force += side.force;
                             jSum_[j].torque += side.torque;
@@ -202,45 +261,12 @@ bool System::forcesAs(bool kick, bool drift)
                     }
                     for (std::size_t i = b; i < e; ++i)
                     {
-                        const JSum own = firstSide(i);
-                        if (minFirst_[i] < begin)
-                        {
-                            ownSide_[i] = own;
-                            deferred.push_back(i);
-                        }
-                        else finishParticle(i, own, jSum_[i], kick);
+                        finishParticle(i, firstSide(i), jSum_[i], kick);
+                        jSum_[i] = JSum{};
                     }
                 }
-                loops_.time[r] = wallClock() - loopStart;
+                loops_.time[r] = wallClock() - loopStart - waited;
             }
-            #pragma omp barrier
-            // the waiting particles: the lists one after the other, each
-            // thread a contiguous share (balanced on its time: the costs of
-            // the particles differ; chunks handed out on demand were slower,
-            // the threads then write next to each other)
-            const double postStart = wallClock();
-            std::size_t total = 0;
-            for (std::size_t q = 0; q < nt; ++q) total += waiting_[q].size();
-            const bool own = team == nt;
-            const std::size_t from = own ? total*posts_.bounds[t]/postResolution : total*t/team;
-            const std::size_t to = own ? total*posts_.bounds[t + 1]/postResolution : total*(t + 1)/team;
-            std::size_t q = 0, offset = 0;
-            for (std::size_t a = from; a < to; ++a)
-            {
-                while (a - offset >= waiting_[q].size()) offset += waiting_[q++].size();
-                // its j side: the same sum in the same order as jSum_ would
-                // hold (ascending pair index, from zero)
-                const std::size_t i = waiting_[q][a - offset];
-                JSum side;
-                for (std::size_t s2 = list_.secondBegin(i); s2 < list_.secondBegin(i + 1); ++s2)
-                {
-                    const JSum& c = crossJ_[std::size_t(second[s2])];
-                    side.force += c.force;
-                    side.torque += c.torque;
-                }
-                finishParticle(i, ownSide_[i], side, kick);
-            }
-            if (own) posts_.time[t] = wallClock() - postStart;
         }
     }
     return !moved;
@@ -281,27 +307,22 @@ void System::Balance::rebalance()
 
 void System::initialiseSplits(std::size_t nt)
 {
-    // Three splits between the threads, each phase ending at a barrier, so
+    // Two splits between the threads, each phase ending at a barrier, so
     // each balanced on its own times (rebalanceSplits; only the timing
     // depends on them: no result does):
-    // - the force ranges: whole blocks, starting from the cost split. They
-    //   outlive list builds (particles keep their indices).
+    // - the force ranges: whole blocks, starting from the cost split,
+    //   balanced on kernel + sums + waiting particles. They outlive list
+    //   builds (particles keep their indices).
     // - the drift: any particle split (it starts from the force ranges,
     //   which keep the particles in the cache of the thread that uses them
-    //   next; a range whose waiting particles are summed after its loop has
-    //   more particles, so a longer drift, and gives some away).
-    // - the waiting particles: shares of the list, in 1/1024ths.
+    //   next; a later range, which has the waiting particles, gives some
+    //   of its drift away).
     const std::size_t n = p_.size();
     if (loops_.bounds.size() == nt + 1 && loops_.bounds.back() == n) return;
-    std::vector<std::size_t> b(nt + 1), shares(nt + 1);
-    for (std::size_t t = 0; t <= nt; ++t)
-    {
-        b[t] = blockSplit(t, nt);
-        shares[t] = postResolution*t/nt;
-    }
+    std::vector<std::size_t> b(nt + 1);
+    for (std::size_t t = 0; t <= nt; ++t) b[t] = blockSplit(t, nt);
     loops_.reset(b, sumBlock);
     drifts_.reset(b, 32);
-    posts_.reset(shares, 8);
 }
 
 void System::rebalanceSplits()
@@ -310,7 +331,6 @@ void System::rebalanceSplits()
     // list evaluates the forces twice, with no new times in between)
     loops_.rebalance();
     drifts_.rebalance();
-    posts_.rebalance();
 }
 
 std::size_t System::blockSplit(std::size_t t, std::size_t nt) const

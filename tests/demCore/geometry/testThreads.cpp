@@ -34,14 +34,14 @@ ParticleSet wedgeBed(std::size_t n)
 
 ContactLaw wetLaw() { return test::makeWetLaw(0.3, 0.2); }
 
-ParticleSet runWedge(int threads)
+ParticleSet runWedge(int threads, std::size_t particles = 600)
 {
     System::Settings s;
     s.dt = 7e-6;
     s.skin = 0.2e-3;
     s.threads = threads;
     s.rotationRate = 2.0*M_PI;
-    System sys(wedgeBed(600), std::make_shared<SplitBottomWedge>(0.0147, 0.04, 0.03, M_PI/6.0, 2.0*M_PI),
+    System sys(wedgeBed(particles), std::make_shared<SplitBottomWedge>(0.0147, 0.04, 0.03, M_PI/6.0, 2.0*M_PI),
                wetLaw(), wetLaw(), s);
     sys.initialise();
     for (int k = 0; k < 1500; ++k) sys.step();
@@ -66,6 +66,17 @@ TEST(Threads, WedgeRunIsIdenticalForOneAndTwoThreads)
 {
     const ParticleSet a = runWedge(1), b = runWedge(2);
     expectSameState(a, b);
+}
+
+TEST(Threads, ThreeAndFourThreadsGiveTheOneThreadState)
+{
+    // 1,800 particles: 8 blocks of 256, so 3 and 4 ranges of 2-3 blocks;
+    // a range's j sides then come from several earlier ranges (the wedge's
+    // periodic faces join the first particles with the last ones), each
+    // added in order once the one before has added its own
+    const ParticleSet a = runWedge(1, 1800);
+    expectSameState(a, runWedge(3, 1800));
+    expectSameState(a, runWedge(4, 1800));
 }
 
 TEST(Threads, ASmallerTeamThanAskedForRunsEveryRangeAndGivesTheSameState)

@@ -54,9 +54,6 @@ public:
 
     //- Pairs with i as first particle: [firstBegin(i), firstBegin(i+1))
     std::size_t firstBegin(std::size_t i) const { return iStart_[i]; }
-    //- Pairs with i as second particle: secondPairs()[secondBegin(i) .. secondBegin(i+1))
-    std::size_t secondBegin(std::size_t i) const { return jStart_[i]; }
-    const std::vector<std::int32_t>& secondPairs() const { return jList_; }
     //- Wall pairs of i: [wallBegin(i), wallBegin(i+1))
     std::size_t wallBegin(std::size_t i) const { return wStart_[i]; }
 
@@ -79,8 +76,7 @@ private:
     std::vector<std::vector<WallPair>> wallParts_;
     PairTable spare_;
     std::vector<WallPair> spareWalls_;
-    std::vector<std::size_t> iStart_, jStart_, wStart_;
-    std::vector<std::int32_t> jList_;
+    std::vector<std::size_t> iStart_, wStart_;
     std::vector<Vec3> xRef_;
     std::size_t builds_ = 0;
     std::size_t revision_ = 0;

@@ -21,6 +21,7 @@
 #include "demcore/neighbours/NeighbourList.hpp"
 #include "demcore/sim/PairKernel.hpp"
 #include "demcore/particles/ParticleSet.hpp"
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -116,7 +117,7 @@ private:
     void finishParticle(std::size_t i, const JSum& own, const JSum& jSide, bool kick);
     //- First particle of thread t's range of whole blocks (of nt threads)
     std::size_t blockSplit(std::size_t t, std::size_t nt) const;
-    //- The thread splits (loops_, drifts_, posts_) for nt threads, made
+    //- The thread splits (loops_, drifts_) for nt threads, made
     //  when there are none for this thread and particle count
     void initialiseSplits(std::size_t nt);
     //- Each split moved on the last step's times
@@ -132,12 +133,7 @@ private:
     Settings s_;
     NeighbourList list_;
     ImageTable imageTable_;
-    std::vector<JSum> jSum_;           //!< j-side sums of the particles that do not wait
-    std::vector<JSum> ownSide_;        //!< own side of the particles that wait
-    std::vector<JSum> crossJ_;         //!< per pair whose j waits: j's side of its record (one line, not six arrays)
-    std::vector<std::size_t> minFirst_; //!< smallest first index of a particle's second pairs
-    std::size_t minFirstRevision_ = std::size_t(-1);
-    std::vector<std::vector<std::size_t>> waiting_; //!< per range: its particles that wait
+    std::vector<JSum> jSum_; //!< j-side sums (pairs where the particle is second), zero between evaluations
     //- Boundaries of ranges, one per thread, over [0, bounds.back()],
     //  balanced on measured times: a boundary moves by one step towards the
     //  range that finished earlier, on smoothed times, and only when the
@@ -154,8 +150,21 @@ private:
     };
     Balance loops_;  //!< range r: particles [bounds[r], bounds[r+1]), whole blocks, its kernel and sums
     Balance drifts_; //!< thread t drifts particles [bounds[t], bounds[t+1])
-    Balance posts_;  //!< thread t sums the waiting particles [bounds[t], bounds[t+1]) (in 1/postResolution)
-    static constexpr std::size_t postResolution = 1024;
+    //- Per range: the blocks whose pairs reach a later range (their kernel
+    //  runs first), for the list revision and range they were found for
+    struct ReachingBlocks
+    {
+        std::size_t revision = std::size_t(-1), begin = 0, end = 0;
+        std::vector<std::size_t> starts;
+    };
+    std::vector<ReachingBlocks> reaching_;
+    //- Per range, one cache line: the number of the force evaluation whose
+    //  reaching blocks it has evaluated and added to the later ranges' j
+    //  sides (the later ranges wait for it before they add to any)
+    struct alignas(64) Evaluated { std::atomic<std::uint64_t> evaluation{0}; };
+    std::unique_ptr<Evaluated[]> evaluated_;
+    std::size_t evaluatedCount_ = 0;
+    std::uint64_t evaluation_ = 0; //!< force evaluations so far
     std::vector<double> maxDisp2_;     //!< per range: largest squared displacement since the build
     PairRecords records_;
     std::vector<PairForce> wf_;
