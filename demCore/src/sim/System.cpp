@@ -202,13 +202,34 @@ bool System::forcesAs(bool kick, bool drift)
                 }
                 const double loopStart = wallClock();
                 double waited = 0.0;
-                for (const std::size_t b : reach.starts) kernel(b);
                 auto earlierDone = [&]()
                 {
                     for (std::size_t q = 0; q < r; ++q)
                         if (evaluated_[q].evaluation.load(std::memory_order_acquire) != evaluation) return false;
                     return true;
                 };
+                // the j sides a reaching block gives to later ranges (only
+                // those: its own range's come with its sums)
+                auto addReaching = [&](std::size_t b)
+                {
+                    const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(std::min(end, b + sumBlock));
+                    for (std::size_t k = kb; k < ke; ++k)
+                    {
+                        const std::size_t j = std::size_t(J[k]);
+                        if (j < end) continue;
+                        jSum_[j].force += rec.forceOnJ(k);
+                        jSum_[j].torque += rec.torqueOnJ(k);
+                    }
+                };
+                // the reaching blocks: their kernel, and their j sides for
+                // the later ranges right away when no earlier range is still
+                // adding (the first range never waits)
+                const bool addNow = earlierDone();
+                for (const std::size_t b : reach.starts)
+                {
+                    kernel(b);
+                    if (addNow) addReaching(b);
+                }
                 // while an earlier range has not added its reaching blocks: the next blocks' kernel
                 std::size_t ahead = begin, nextReaching = 0;
                 while (ahead < end && !earlierDone())
@@ -225,21 +246,8 @@ bool System::forcesAs(bool kick, bool drift)
                         else std::this_thread::yield();
                     waited = wallClock() - waitStart;
                 }
-                // the j sides this range's reaching blocks give to later ranges
-                for (const std::size_t b : reach.starts)
-                {
-                    const std::size_t kb = list_.firstBegin(b), ke = list_.firstBegin(std::min(end, b + sumBlock));
-                    for (std::size_t k = kb; k < ke; ++k)
-                    {
-                        const std::size_t j = std::size_t(J[k]);
-                        const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
-                        if (j >= end)
-                        {
-                            jSum_[j].force += side.force;
-                            jSum_[j].torque += side.torque;
-                        }
-                    }
-                }
+                if (!addNow)
+                    for (const std::size_t b : reach.starts) addReaching(b);
                 evaluated_[r].evaluation.store(evaluation, std::memory_order_release);
                 nextReaching = 0;
                 for (std::size_t b = begin; b < end; b += sumBlock)
@@ -307,16 +315,15 @@ void System::Balance::rebalance()
 
 void System::initialiseSplits(std::size_t nt)
 {
-    // Two splits between the threads, each phase ending at a barrier, so
-    // each balanced on its own times (rebalanceSplits; only the timing
+    // Two splits between the threads, each phase ending at a barrier (the
+    // drift's, the region's end), so each balanced on its own times (rebalanceSplits; only the timing
     // depends on them: no result does):
     // - the force ranges: whole blocks, starting from the cost split,
-    //   balanced on kernel + sums + waiting particles. They outlive list
-    //   builds (particles keep their indices).
+    //   balanced on kernel + sums (a wait for an earlier range left out).
+    //   They outlive list builds (particles keep their indices).
     // - the drift: any particle split (it starts from the force ranges,
     //   which keep the particles in the cache of the thread that uses them
-    //   next; a later range, which has the waiting particles, gives some
-    //   of its drift away).
+    //   next).
     const std::size_t n = p_.size();
     if (loops_.bounds.size() == nt + 1 && loops_.bounds.back() == n) return;
     std::vector<std::size_t> b(nt + 1);

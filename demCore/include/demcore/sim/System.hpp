@@ -14,7 +14,8 @@
 // whose first particle is in the block, then each particle of the block sums
 // in a fixed order its gravity, the records where it is first, its wall
 // contacts and the records where it is second, and takes its half-kick
-// (particles with a pair from another thread's range wait for a barrier).
+// (a range adds to its sums once every earlier range has added the j sides
+// of its blocks that reach it: those blocks come first there).
 // No data race, and the result is the same bit for bit for any thread count.
 #include "demcore/contact/ContactLaw.hpp"
 #include "demcore/geometry/Domain.hpp"
