@@ -1,5 +1,7 @@
 #include "demcore/particles/ParticleSet.hpp"
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace demcore
 {
@@ -50,6 +52,22 @@ void ParticleSet::keepOnly(const std::vector<bool>& keep)
     }
     x.resize(n); v.resize(n); w.resize(n); f.resize(n); t.resize(n);
     radius.resize(n); mass.resize(n); invMass.resize(n); invInertia.resize(n); kind.resize(n);
+}
+
+void ParticleSet::sortInLayers(double h)
+{
+    struct Key { long z, y, x; std::size_t id; };
+    std::vector<Key> keys(size());
+    for (std::size_t i = 0; i < size(); ++i)
+        keys[i] = {long(std::floor(x[i].z/h)), long(std::floor(x[i].y/h)), long(std::floor(x[i].x/h)), i};
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b)
+              { return std::tie(a.z, a.y, a.x, a.id) < std::tie(b.z, b.y, b.x, b.id); });
+    ParticleSet s;
+    auto take = [&](auto& to, const auto& from) { to.resize(size()); for (std::size_t k = 0; k < size(); ++k) to[k] = from[keys[k].id]; };
+    take(s.x, x); take(s.v, v); take(s.w, w); take(s.f, f); take(s.t, t);
+    take(s.radius, radius); take(s.mass, mass); take(s.invMass, invMass); take(s.invInertia, invInertia);
+    take(s.kind, kind);
+    *this = std::move(s);
 }
 
 double ParticleSet::kineticEnergy() const

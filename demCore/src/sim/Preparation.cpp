@@ -18,6 +18,11 @@ double meanCubedDiameter(const Parameters& p)
     return (b*b*b*b - a*a*a*a)/(4.0*(b - a));
 }
 
+// The cells of the numbering of a packing (ParticleSet::sortInLayers):
+// half the largest diameter (measured: ranges of the 2-thread bench bed in
+// such layers ran 4-5 % faster than in the order the settling left)
+double layerHeight(const Parameters& p) { return 0.5*p.maxDiameter(); }
+
 double topOfPacking(const ParticleSet& s)
 {
     double h = 0.0;
@@ -160,6 +165,7 @@ ParticleSet preparePacking(const Parameters& p, PreparationReport& r, const LogF
             s.setKind(i, rr > p.splitRadius ? FixedMoving : FixedAtRest);
         }
     }
+    s.sortInLayers(layerHeight(p));
     r.kept = s.size();
     r.fixedAtRest = s.countKind(FixedAtRest);
     r.fixedMoving = s.countKind(FixedMoving);
@@ -224,6 +230,7 @@ ParticleSet loadPacking(const std::string& path, const Parameters& p)
     h5::read(f, "kind", kind);
     ParticleSet s;
     for (std::size_t i = 0; i < x.size(); ++i) s.add(x[i], r[i], p.density, ParticleKind(kind[i]));
+    s.sortInLayers(layerHeight(p)); // (no change for a packing made by this version: made so)
     return s;
 }
 

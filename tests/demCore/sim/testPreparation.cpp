@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <tuple>
 
 using namespace demcore;
 namespace fs = std::filesystem;
@@ -55,6 +56,38 @@ TEST(Preparation, RoughWallsAreTheSettledLayersAndTheFillHeightHolds)
     EXPECT_LT(phi, 0.64);
     EXPECT_GT(r.fixedAtRest, 0u);
     EXPECT_GT(r.fixedMoving, 0u);
+    // numbered in layers of half the largest diameter: (z, y, x) cells ascending
+    const double h = 0.5*p.maxDiameter();
+    auto cell = [&](std::size_t i)
+    { return std::make_tuple(std::floor(s.x[i].z/h), std::floor(s.x[i].y/h), std::floor(s.x[i].x/h)); };
+    for (std::size_t i = 1; i < s.size(); ++i) ASSERT_LE(cell(i - 1), cell(i)) << "particle " << i;
+}
+
+TEST(Preparation, SortInLayersRenumbersByCellAndKeepsEachParticleWhole)
+{
+    // by hand, cells of h = 1: A (1,0,0), B (0,0,0), C (0,0,1), D (0,0,0) as
+    // (z, y, x): B, D (a tie: present order), C, A
+    ParticleSet s;
+    s.add({0.5, 0.0, 1.2}, 0.1, 1000.0);              // A
+    s.add({0.1, 0.1, 0.2}, 0.2, 1000.0, FixedAtRest); // B
+    s.add({1.5, 0.3, 0.3}, 0.3, 1000.0);              // C
+    s.add({0.2, 0.9, 0.4}, 0.4, 1000.0);              // D
+    for (std::size_t i = 0; i < s.size(); ++i) s.v[i] = {double(i), 0.0, 0.0};
+    const double massA = s.mass[0], invMassD = s.invMass[3];
+    s.sortInLayers(1.0);
+    ASSERT_EQ(s.size(), 4u);
+    EXPECT_DOUBLE_EQ(s.radius[0], 0.2);
+    EXPECT_DOUBLE_EQ(s.radius[1], 0.4);
+    EXPECT_DOUBLE_EQ(s.radius[2], 0.3);
+    EXPECT_DOUBLE_EQ(s.radius[3], 0.1);
+    EXPECT_EQ(s.kind[0], FixedAtRest);
+    EXPECT_EQ(s.invMass[0], 0.0);
+    EXPECT_EQ(s.invMass[1], invMassD);
+    EXPECT_EQ(s.mass[3], massA);
+    EXPECT_EQ(s.x[3].z, 1.2);
+    EXPECT_EQ(s.v[1].x, 3.0); // D's velocity came with it
+    EXPECT_EQ(s.v[0].x, 1.0); // and B's
+    EXPECT_EQ(s.v[2].x, 2.0); // and C's
 }
 
 TEST(Preparation, SmoothWallsHaveNoFixedParticlesAndWallContacts)

@@ -28,6 +28,11 @@ struct ParticleSet
     void setKind(std::size_t i, ParticleKind k);
     //- Keep the particles where keep[i] is true (ids are renumbered)
     void keepOnly(const std::vector<bool>& keep);
+    //- Renumber in layers: ascending (floor(z/h), floor(y/h), floor(x/h)),
+    //  ties in the present order. Particles close in space then have close
+    //  ids: a block of ids touches few others, and the engine's thread
+    //  ranges (contiguous ids) meet at about one horizontal plane
+    void sortInLayers(double h);
     //- Sum of m v^2/2 + I w^2/2 of the free particles [J]
     double kineticEnergy() const;
     std::size_t countKind(ParticleKind k) const;
