@@ -338,7 +338,9 @@ void addCalibrate(CLI::App& app)
         guarded("calibrate", [&]()
         {
             std::string file = o->campaign;
-            if (!fs::exists(file))
+            // a name of a shipped campaign unless a file of that name is
+            // here (a folder of that name, e.g. a campaign's output, is not)
+            if (!fs::is_regular_file(file))
             {
                 const fs::path shipped =
                     fs::path(DEMCORE_CALIBRATION_CASES)/(file + ".toml");

@@ -212,6 +212,10 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
     {
         throw std::runtime_error("campaign file '" + path + "' not found");
     }
+    if (!fs::is_regular_file(path))
+    {
+        throw std::runtime_error("campaign file '" + path + "' is not a file (a folder?): give a campaign's TOML file");
+    }
     toml::value t;
     try
     {

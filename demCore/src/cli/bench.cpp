@@ -39,6 +39,7 @@ struct BenchOptions
     std::string lammpsDir;
     std::string csv;
     bool cell = false;
+    bool dryOnly = false;
     long cellSteps = 1000;
 };
 
@@ -148,6 +149,7 @@ void addBenchCommand(CLI::App& app)
     b->add_option("--cache", o->cache, "packing file of the bed (made when missing)");
     b->add_option("--lammps-dir", o->lammpsDir, "write the bed and a LAMMPS input here");
     b->add_option("--csv", o->csv, "append the figures to this CSV file");
+    b->add_flag("--dry-only", o->dryOnly, "time the dry bed only (no wet case)");
     b->add_flag("--cell", o->cell, "also time the paper's 30-degree cell (prepared once, cached)");
     b->add_option("--cell-cache", o->cellCache, "packing file of the cell");
     b->add_option("--cell-steps", o->cellSteps, "timed steps of the cell")->check(CLI::PositiveNumber);
@@ -163,7 +165,7 @@ void addBenchCommand(CLI::App& app)
         std::cout << "bench: bed of " << bed.size() << " particles, box " << p.boxLengthX << " m, dt = "
                   << timeStepFor(p).dt << " s\n";
         double dry1 = 0, dry2 = 0;
-        for (int wet = 0; wet <= 1; ++wet)
+        for (int wet = 0; wet <= (o->dryOnly ? 0 : 1); ++wet)
             for (int nt : o->threads)
             {
                 Parameters q = p;

@@ -261,3 +261,24 @@ TEST(Commands, BandfitRecoversKnownErfBandsFromATable)
     EXPECT_NE(rc, 0);
     EXPECT_NE(out.find("no column 'omega'"), std::string::npos) << out;
 }
+
+TEST(Commands, CalibrateTakesTheShippedCampaignOverAFolderOfItsName)
+{
+    // a folder named like a shipped campaign (a previous output, say) is not
+    // a campaign file: "quick" is then the shipped one (before: the folder
+    // was parsed, "not valid TOML: std::bad_alloc"); a folder's full path is
+    // refused with its name and what to give instead
+    fs::remove_all("quick");
+    fs::create_directories("quick");
+    const std::string exe = DEMCORE_CALIBRATE_EXE;
+    int rc = 0;
+    std::string out = shell(exe + " calibrate quick --dry-run -o quickDry 2>&1", rc);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("demCore/cases/quick.toml"), std::string::npos) << out;
+    const std::string folder = fs::absolute("quick").string();
+    out = shell(exe + " calibrate " + folder + " --dry-run -o quickDry 2>&1", rc);
+    EXPECT_NE(rc, 0) << out;
+    EXPECT_NE(out.find("'" + folder + "' is not a file"), std::string::npos) << out;
+    fs::remove_all("quick");
+    fs::remove_all("quickDry");
+}
