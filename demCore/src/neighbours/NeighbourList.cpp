@@ -187,7 +187,7 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
                         if (oldW[o].wall == wp.wall) { wp.h = oldW[o].h; break; }
                     wout.push_back(wp);
                 }
-        }
+            }
         }
         // 4. the parts joined in order, each copied by the thread that found it
         #pragma omp barrier

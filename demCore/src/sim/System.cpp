@@ -260,6 +260,8 @@ bool System::forcesAs(bool kick, bool drift)
                     for (std::size_t k = kb; k < ke; ++k)
                     {
                         const std::size_t j = std::size_t(J[k]);
+                        // (loaded before the test: inside it GCC reloaded the
+                        // record pointers for every pair, perf annotate)
                         const JSum side{rec.forceOnJ(k), rec.torqueOnJ(k)};
                         if (j < end)
                         {
@@ -316,8 +318,8 @@ void System::Balance::rebalance()
 void System::initialiseSplits(std::size_t nt)
 {
     // Two splits between the threads, each phase ending at a barrier (the
-    // drift's, the region's end), so each balanced on its own times (rebalanceSplits; only the timing
-    // depends on them: no result does):
+    // drift's, the region's end), so each balanced on its own times
+    // (rebalanceSplits; only the timing depends on them: no result does):
     // - the force ranges: whole blocks, starting from the cost split,
     //   balanced on kernel + sums (a wait for an earlier range left out).
     //   They outlive list builds (particles keep their indices).
