@@ -8,16 +8,6 @@
 namespace demcore
 {
 
-namespace
-{
-// A position in the search: a real particle (image 0) or a ghost
-struct Point
-{
-    Vec3 x;
-    std::int32_t owner, image;
-};
-} // namespace
-
 void NeighbourList::index(std::size_t n)
 {
     ++revision_;
@@ -48,16 +38,16 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
     const double cut = 2.0*rmax + searchRange;
 
     // 1. real particles and their ghosts
-    std::vector<Point> pts;
-    pts.reserve(n + n/4);
-    for (std::size_t i = 0; i < n; ++i) pts.push_back({p.x[i], std::int32_t(i), 0});
-    std::vector<int> imgs;
+    std::vector<Point>& pts = points_;
+    pts.clear();
+    for (std::size_t i = 0; i < n; ++i) pts.push_back({p.x[i], p.radius[i], std::int32_t(i), 0, p.kind[i] != Free});
+    std::vector<int>& imgs = images_;
     const auto& images = d.images();
     for (std::size_t i = 0; i < n; ++i)
     {
         imgs.clear();
         d.ghostImages(p.x[i], cut, imgs);
-        for (int m : imgs) pts.push_back({images[m].apply(p.x[i]), std::int32_t(i), m});
+        for (int m : imgs) pts.push_back({images[m].apply(p.x[i]), p.radius[i], std::int32_t(i), m, p.kind[i] != Free});
     }
 
     // 2. cell grid over the bounding box of all points
@@ -80,7 +70,10 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
         for (int a = 0; a < 3; ++a) c[a] = std::min(nc[a] - 1, std::max(0L, long((x[a] - lo[a])*inv[a])));
     };
     const long ncell = nc[0]*nc[1]*nc[2];
-    std::vector<std::int32_t> cellStart(ncell + 1, 0), cellOfPt(pts.size()), order(pts.size());
+    std::vector<std::int32_t>& cellStart = cellStart_;
+    std::vector<std::int32_t>& cellOfPt = cellOfPoint_;
+    cellStart.assign(std::size_t(ncell) + 1, 0);
+    cellOfPt.resize(pts.size());
     for (std::size_t k = 0; k < pts.size(); ++k)
     {
         long c[3];
@@ -89,9 +82,14 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
         ++cellStart[cellOfPt[k] + 1];
     }
     for (long c = 0; c < ncell; ++c) cellStart[c + 1] += cellStart[c];
+    // the points copied in cell order (a cell's points side by side; within
+    // a cell in the order of pts)
+    std::vector<Point>& sorted = sortedPoints_;
+    sorted.resize(pts.size());
     {
-        std::vector<std::int32_t> fill(cellStart.begin(), cellStart.end() - 1);
-        for (std::size_t k = 0; k < pts.size(); ++k) order[fill[cellOfPt[k]]++] = std::int32_t(k);
+        std::vector<std::int32_t>& fill = cellFill_;
+        fill.assign(cellStart.begin(), cellStart.end() - 1);
+        for (std::size_t k = 0; k < pts.size(); ++k) sorted[std::size_t(fill[std::size_t(cellOfPt[k])]++)] = pts[k];
     }
 
     // 3. pair search over contiguous ranges of i, joined in thread order
@@ -150,16 +148,17 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
                             const long cx = c[0] + dx;
                             if (cx < 0 || cx >= nc[0]) continue;
                             const long cell = (cz*nc[1] + cy)*nc[0] + cx;
-                            for (std::int32_t s = cellStart[cell]; s < cellStart[cell + 1]; ++s)
+                            const Point* q = sorted.data() + cellStart[cell];
+                            const Point* qEnd = sorted.data() + cellStart[cell + 1];
+                            for (; q < qEnd; ++q)
                             {
-                                const Point& q = pts[order[s]];
-                                if (std::size_t(q.owner) <= i) continue;
-                                if (fixedI && p.kind[q.owner] != Free) continue;
-                                const double sumR = ri + p.radius[q.owner];
+                                if (std::size_t(q->owner) <= i) continue;
+                                if (fixedI && q->fixed) continue;
+                                const double sumR = ri + q->radius;
                                 const double rc = sumR + searchRange, rn = sumR + extraRange;
-                                const double dist2 = norm2(xi - q.x);
+                                const double dist2 = norm2(xi - q->x);
                                 if (dist2 >= rc*rc) continue;
-                                found.push_back({Pair{std::int32_t(i), q.owner, q.image, ContactHistory{}},
+                                found.push_back({Pair{std::int32_t(i), q->owner, q->image, ContactHistory{}},
                                                  dist2 < rn*rn});
                             }
                         }
@@ -195,6 +194,9 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
         {
             std::size_t np = 0;
             for (int r = 0; r < nt; ++r) np += part[std::size_t(r)].size();
+            // (the current table too: the next build's spare)
+            spare_.reserveAhead(np);
+            pairs_.reserveAhead(np);
             spare_.resize(np);
             spareWalls_.clear();
             for (int r = 0; r < nt; ++r)

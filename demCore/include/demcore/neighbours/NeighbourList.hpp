@@ -70,12 +70,26 @@ private:
 
     PairTable pairs_;
     std::vector<WallPair> walls_;
-    // buffers of build(), kept for their capacity: the per-thread parts and
-    // the previous table and wall list (swapped with the new ones)
+    // buffers of build(), kept for their capacity: the per-thread parts, the
+    // previous table and wall list (swapped with the new ones), the search
+    // points and the cell grid
     std::vector<std::vector<Pair>> parts_;
     std::vector<std::vector<WallPair>> wallParts_;
     PairTable spare_;
     std::vector<WallPair> spareWalls_;
+    //- A position in the search: a real particle (image 0) or a ghost, with
+    //  what the search reads of its particle (copied in cell order, a cell's
+    //  candidates are then read side by side, not gathered)
+    struct Point
+    {
+        Vec3 x;
+        double radius;
+        std::int32_t owner, image;
+        bool fixed; //!< its particle is not Free
+    };
+    std::vector<Point> points_, sortedPoints_; //!< in particle order, in cell order
+    std::vector<int> images_;
+    std::vector<std::int32_t> cellStart_, cellOfPoint_, cellFill_;
     std::vector<std::size_t> iStart_, wStart_;
     std::vector<Vec3> xRef_;
     std::size_t builds_ = 0;

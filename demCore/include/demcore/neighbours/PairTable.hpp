@@ -35,6 +35,24 @@ public:
         for (auto* a : {&slideX, &slideY, &slideZ, &rollX, &rollY, &rollZ, &twist}) a->resize(n);
     }
 
+    //- Room for n pairs, so that no later resize up to n reallocates: when
+    //  there is less, room for n + n/4 (a list grows a little from build to
+    //  build) with its memory touched now (its page faults taken here, at a
+    //  build, not spread over the steps); the contents are kept
+    void reserveAhead(std::size_t n)
+    {
+        if (slideX.capacity() >= n) return;
+        const std::size_t size = this->size(), room = n + n/4 + 64;
+        auto grow = [&](auto& a)
+        {
+            a.reserve(room);
+            a.resize(room);
+            a.resize(size);
+        };
+        for (auto* a : {&i, &j, &image, &bridge}) grow(*a);
+        for (auto* a : {&slideX, &slideY, &slideZ, &rollX, &rollY, &rollZ, &twist}) grow(*a);
+    }
+
     //- Replace the contents by a list of pairs
     void assign(const std::vector<Pair>& pairs)
     {
