@@ -41,7 +41,7 @@ void NeighbourList::build(const ParticleSet& p, const Domain& d, double extraRan
     std::vector<Point>& pts = points_;
     pts.clear();
     for (std::size_t i = 0; i < n; ++i) pts.push_back({p.x[i], p.radius[i], std::int32_t(i), 0, p.kind[i] != Free});
-    std::vector<int>& imgs = images_;
+    std::vector<int>& imgs = ghostImages_;
     const auto& images = d.images();
     for (std::size_t i = 0; i < n; ++i)
     {

@@ -88,7 +88,7 @@ private:
         bool fixed; //!< its particle is not Free
     };
     std::vector<Point> points_, sortedPoints_; //!< in particle order, in cell order
-    std::vector<int> images_;
+    std::vector<int> ghostImages_; //!< the images of one particle's ghosts
     std::vector<std::int32_t> cellStart_, cellOfPoint_, cellFill_;
     std::vector<std::size_t> iStart_, wStart_;
     std::vector<Vec3> xRef_;
