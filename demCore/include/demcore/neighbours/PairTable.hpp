@@ -16,6 +16,20 @@
 namespace demcore
 {
 
+//- Room for per-pair arrays of n pairs: n + n/4 (a list grows a little from
+//  build to build), so that the next builds do not reallocate
+inline std::size_t roomAhead(std::size_t n) { return n + n/4 + 64; }
+
+//- Capacity for room elements with its memory touched now (the page faults
+//  taken here, at a build, not spread over the steps); the contents are kept
+template<class Vector> void reserveTouched(Vector& a, std::size_t room)
+{
+    const std::size_t size = a.size();
+    a.reserve(room);
+    a.resize(room);
+    a.resize(size);
+}
+
 class PairTable
 {
 public:
@@ -36,21 +50,14 @@ public:
     }
 
     //- Room for n pairs, so that no later resize up to n reallocates: when
-    //  there is less, room for n + n/4 (a list grows a little from build to
-    //  build) with its memory touched now (its page faults taken here, at a
-    //  build, not spread over the steps); the contents are kept
+    //  there is less, roomAhead(n), touched (reserveTouched); the contents
+    //  are kept
     void reserveAhead(std::size_t n)
     {
         if (slideX.capacity() >= n) return;
-        const std::size_t size = this->size(), room = n + n/4 + 64;
-        auto grow = [&](auto& a)
-        {
-            a.reserve(room);
-            a.resize(room);
-            a.resize(size);
-        };
-        for (auto* a : {&i, &j, &image, &bridge}) grow(*a);
-        for (auto* a : {&slideX, &slideY, &slideZ, &rollX, &rollY, &rollZ, &twist}) grow(*a);
+        const std::size_t room = roomAhead(n);
+        for (auto* a : {&i, &j, &image, &bridge}) reserveTouched(*a, room);
+        for (auto* a : {&slideX, &slideY, &slideZ, &rollX, &rollY, &rollZ, &twist}) reserveTouched(*a, room);
     }
 
     //- Replace the contents by a list of pairs

@@ -49,26 +49,19 @@ struct PairRecords
     std::vector<double> tjx, tjy, tjz; //!< torque on j, in j's frame
 
     std::size_t size() const { return flags.size(); }
-    //- n records, all zero (when there is no room for n: room for n + n/4,
-    //  touched now, as PairTable::reserveAhead: a list a little longer at
-    //  a later build then neither reallocates nor faults pages in)
+    //- n records, all zero (when there is no room for n: roomAhead(n),
+    //  touched, as PairTable::reserveAhead: a list a little longer at a later
+    //  build then neither reallocates nor faults pages in)
     void reset(std::size_t n)
     {
-        const std::size_t room = flags.capacity() >= n ? 0 : n + n/4 + 64;
-        for (auto* a : {&fx, &fy, &fz, &tix, &tiy, &tiz, &fjx, &fjy, &fjz, &tjx, &tjy, &tjz})
+        const auto arrays = {&fx, &fy, &fz, &tix, &tiy, &tiz, &fjx, &fjy, &fjz, &tjx, &tjy, &tjz};
+        if (flags.capacity() < n)
         {
-            if (room)
-            {
-                a->reserve(room);
-                a->assign(room, 0.0);
-            }
-            a->assign(n, 0.0);
+            const std::size_t room = roomAhead(n);
+            for (auto* a : arrays) reserveTouched(*a, room);
+            reserveTouched(flags, room);
         }
-        if (room)
-        {
-            flags.reserve(room);
-            flags.assign(room, 0);
-        }
+        for (auto* a : arrays) a->assign(n, 0.0);
         flags.assign(n, 0);
     }
     Vec3 force(std::size_t k) const { return {fx[k], fy[k], fz[k]}; }
