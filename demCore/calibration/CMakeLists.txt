@@ -34,7 +34,9 @@ add_library(demCoreCalibration STATIC
     coarseGraining.cpp
     cgOutput.cpp
     levenbergMarquardt.cpp
+    timeSeries.cpp
     rheologyFit.cpp
+    uncertainty.cpp
     shearBandFit.cpp
     fitOutput.cpp
     coefficientDictionary.cpp

@@ -151,6 +151,9 @@ void addCg(CLI::App& app)
     cg->add_option("-o,--output", o->output,
                    "output cg.h5 (one run only; default RUN/cg.h5)");
     cg->add_flag("--no-csv", o->noCsv, "do not write the CSV table");
+    cg->add_option("--max-slices", o->s.maxTimeSlices,
+                   "time slices kept for the bootstrap (0: none)")
+        ->default_val(64);
 
     cg->callback([o]()
     {
@@ -200,14 +203,17 @@ void addCg(CLI::App& app)
                     csv.replace_extension(".csv");
                     writeCgCsv(res, csv.string());
                 }
+                const CgDecorrelation d = decorrelationTime(res);
                 std::cout << "demCore cg: " << snap << ": " << res.nSnapshots
                           << " snapshots (t = " << res.tFirst << " .. "
                           << res.tLast << " s), " << res.nr << " x " << res.nz
                           << " cells, " << res.nCentre << " band-centre / "
                           << res.nCritical << " critical-state cells, p_mean = "
                           << res.pMean << " Pa, Bo_g = "
-                          << res.globalBondNumber << " -> " << out.string()
-                          << "\n";
+                          << res.globalBondNumber << ", decorrelation time "
+                          << d.seconds() << " s (" << d.tauSlices() << " of "
+                          << res.slices.nSlices << " time slices) -> "
+                          << out.string() << "\n";
             }
         });
     });
@@ -253,6 +259,15 @@ void addFit(CLI::App& app)
     fit->add_option("--max-relative-error", o->s.maxRelativeError,
                     "accept a coefficient when its standard error is below "
                     "this x its value")->default_val(1.0);
+    fit->add_option("--resamples", o->s.resamples,
+                    "block-bootstrap resamples of the errors (0: naive "
+                    "covariance errors only)")->default_val(200)
+        ->check(CLI::Range(std::size_t(0), std::size_t(100000)));
+    fit->add_option("--bootstrap-seed", o->s.bootstrapSeed,
+                    "seed of the bootstrap's random blocks")
+        ->default_val(20170413);
+    fit->add_flag("--no-joint", [o](std::int64_t) { o->s.jointFit = false; },
+                  "skip the joint refinement after the sequential stages");
 
     fit->callback([o]()
     {
@@ -310,6 +325,7 @@ void addCalibrate(CLI::App& app)
     {
         std::string campaign;
         std::string output;
+        std::int64_t seed = -1;
         CalibrateOptions o;
     };
     auto o = std::make_shared<Options>();
@@ -333,6 +349,10 @@ void addCalibrate(CLI::App& app)
     cal->add_option("--demcore", o->o.demCore,
                     "the engine's executable (default: this demCore)");
     cal->add_flag("--no-plots", o->o.noPlots, "do not draw the PNG plots");
+    cal->add_option("--seed", o->seed,
+                    "packing seed of replica 0 (default: the base's run.seed); "
+                    "replica k uses seed + k")
+        ->check(CLI::NonNegativeNumber);
     cal->callback([o]()
     {
         guarded("calibrate", [&]()
@@ -346,7 +366,8 @@ void addCalibrate(CLI::App& app)
                     fs::path(DEMCORE_CALIBRATION_CASES)/(file + ".toml");
                 if (fs::exists(shipped)) file = shipped.string();
             }
-            const Campaign c = loadCampaign(file, o->output);
+            const Campaign c = loadCampaign(file, o->output,
+                                            o->seed >= 0 ? &o->seed : nullptr);
             CalibrateOptions opt = o->o;
             if (opt.demCore.empty()) opt.demCore = defaultDemCore();
             if (calibrate(c, opt) != 0) throw CLI::RuntimeError(1);

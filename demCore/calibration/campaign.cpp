@@ -2,6 +2,7 @@
 #include "cgOutput.hpp"
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
+#include "uncertainty.hpp"
 
 #include <toml.hpp>
 
@@ -193,6 +194,11 @@ std::string runConfigText
     {
         set("preparation.packing", toml::value(packing));
     }
+    // the replica's seed (the packing it shares was prepared with it)
+    if (c.seedOverridden || r.replica > 0)
+    {
+        set("run.seed", toml::value(r.seed));
+    }
     for (const auto& ov : r.overrides)
     {
         set(ov.first, ov.second);
@@ -206,7 +212,23 @@ std::string runConfigText
 } // namespace
 
 
-Campaign loadCampaign(const std::string& path, const std::string& outputOverride)
+std::vector<std::int64_t> Campaign::replicaSeeds() const
+{
+    std::vector<std::int64_t> s;
+    for (std::size_t k = 0; k < replicas; ++k)
+    {
+        s.push_back(seed + std::int64_t(k));
+    }
+    return s;
+}
+
+
+Campaign loadCampaign
+(
+    const std::string& path,
+    const std::string& outputOverride,
+    const std::int64_t* seedOverride
+)
 {
     if (!fs::exists(path))
     {
@@ -232,7 +254,7 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
     if (!t.contains("campaign")) bad(path, "no [campaign] table");
     const toml::value& cp = t.at("campaign");
     checkKeys(path, cp, "campaign", {"base", "output", "threadsPerRun", "jobs",
-        "sharedPacking", "description", "estimatedWallHours"});
+        "sharedPacking", "description", "estimatedWallHours", "replicas"});
     if (!cp.contains("base")) bad(path, "[campaign] needs 'base' (the engine "
                                         "configuration)");
     c.base = fs::weakly_canonical(dir/cp.at("base").as_string().str).string();
@@ -258,12 +280,37 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
     if (c.jobs < 0)
         bad(path, "jobs = " + std::to_string(c.jobs)
             + " is out of range: allowed >= 0 (0: cores / threadsPerRun)");
+    if (cp.contains("replicas"))
+    {
+        const toml::value& rv = cp.at("replicas");
+        if (!rv.is_integer() || rv.as_integer() < 1 || rv.as_integer() > 1000)
+            bad(path, "[campaign] replicas = " + toml::format(rv)
+                + " is out of range: allowed an integer 1 .. 1000");
+        c.replicas = static_cast<std::size_t>(rv.as_integer());
+    }
+    {
+        // the packing seed of replica 0: the base's run.seed (engine
+        // default 1), or --seed
+        const toml::value base = toml::parse(c.base);
+        if (base.contains("run") && base.at("run").contains("seed")
+         && base.at("run").at("seed").is_integer())
+            c.seed = base.at("run").at("seed").as_integer();
+        if (seedOverride)
+        {
+            if (*seedOverride < 0)
+                bad(path, "--seed " + std::to_string(*seedOverride)
+                    + " is out of range: allowed >= 0");
+            c.seed = *seedOverride;
+            c.seedOverridden = true;
+        }
+    }
 
     if (t.contains("cg"))
     {
         const toml::value& g = t.at("cg");
         checkKeys(path, g, "cg", {"tStart", "tEnd", "stride", "nr", "nz",
-            "kernel", "width", "cutoff", "excludeR", "excludeZ"});
+            "kernel", "width", "cutoff", "excludeR", "excludeZ",
+            "maxTimeSlices"});
         CgSettings& s = c.cg;
         if (g.contains("tStart")) s.tStart = number(g.at("tStart"), path, "tStart");
         if (g.contains("tEnd")) s.tEnd = number(g.at("tEnd"), path, "tEnd");
@@ -276,6 +323,14 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
         if (g.contains("kernel"))
             s.kernel = kernelTypeFromName(g.at("kernel").as_string().str);
         if (g.contains("width")) s.width = number(g.at("width"), path, "width");
+        if (g.contains("maxTimeSlices"))
+        {
+            const toml::value& v = g.at("maxTimeSlices");
+            if (!v.is_integer() || v.as_integer() < 0)
+                bad(path, "[cg] maxTimeSlices = " + toml::format(v)
+                    + " is out of range: allowed an integer >= 0 (0: none)");
+            s.maxTimeSlices = static_cast<std::size_t>(v.as_integer());
+        }
         if (g.contains("cutoff"))
             s.cutoff = number(g.at("cutoff"), path, "cutoff");
         auto range = [&](const char* key, double& lo, double& hi)
@@ -295,8 +350,33 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
     {
         const toml::value& f = t.at("fit");
         checkKeys(path, f, "fit", {"passes", "pgStarBulk", "pStarCreepMin",
-            "pStarLarge", "softnessSpan", "maxRelativeError"});
+            "pStarLarge", "softnessSpan", "maxRelativeError", "resamples",
+            "jointFit", "bootstrapSeed"});
         FitSettings& s = c.fit;
+        if (f.contains("resamples"))
+        {
+            const toml::value& v = f.at("resamples");
+            if (!v.is_integer() || v.as_integer() < 0
+             || v.as_integer() > 100000)
+                bad(path, "[fit] resamples = " + toml::format(v)
+                    + " is out of range: allowed an integer 0 .. 100000 "
+                      "(0: naive errors only)");
+            s.resamples = static_cast<std::size_t>(v.as_integer());
+        }
+        if (f.contains("jointFit"))
+        {
+            if (!f.at("jointFit").is_boolean())
+                bad(path, "[fit] jointFit must be true or false");
+            s.jointFit = f.at("jointFit").as_boolean();
+        }
+        if (f.contains("bootstrapSeed"))
+        {
+            const toml::value& v = f.at("bootstrapSeed");
+            if (!v.is_integer() || v.as_integer() < 0)
+                bad(path, "[fit] bootstrapSeed = " + toml::format(v)
+                    + " is out of range: allowed an integer >= 0");
+            s.bootstrapSeed = static_cast<std::uint64_t>(v.as_integer());
+        }
         if (f.contains("passes"))
             s.nPasses = static_cast<int>(f.at("passes").as_integer());
         if (f.contains("pgStarBulk"))
@@ -339,12 +419,35 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
             }
             run.overrides.emplace_back(kv.first, kv.second);
         }
-        run.dir = (fs::path(c.output)/run.name).string();
-        // the engine writes its resolved config.toml into the run folder:
-        // the generated one lives next to it, in CAMPAIGN/configs
-        run.config = (fs::path(c.output)/"configs"/(run.name + ".toml"))
-                         .string();
         c.runs.push_back(run);
+    }
+    // replicas: every run again from the packing of replica k's seed
+    const std::vector<CampaignRun> first = c.runs;
+    c.runs.clear();
+    for (std::size_t k = 0; k < c.replicas; ++k)
+    {
+        for (CampaignRun run : first)
+        {
+            for (const auto& ov : run.overrides)
+            {
+                if (ov.first == "run.seed" && c.replicas > 1)
+                    bad(path, "run '" + run.name + "' overrides run.seed: "
+                        "not allowed with replicas > 1 (replica k uses the "
+                        "base seed + k)");
+            }
+            run.replica = k;
+            run.seed = c.seed + std::int64_t(k);
+            if (k > 0) run.name += "_r" + std::to_string(k);
+            if (k > 0 && names.count(run.name))
+                bad(path, "run name '" + run.name + "' of replica "
+                    + std::to_string(k) + " is used by another run");
+            run.dir = (fs::path(c.output)/run.name).string();
+            // the engine writes its resolved config.toml into the run
+            // folder: the generated one lives next to it, in CAMPAIGN/configs
+            run.config = (fs::path(c.output)/"configs"/(run.name + ".toml"))
+                             .string();
+            c.runs.push_back(run);
+        }
     }
     return c;
 }
@@ -358,8 +461,14 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     int jobs = o.jobs > 0 ? o.jobs : c.jobs;
     if (jobs <= 0) jobs = std::max(1, int(cores)/c.threadsPerRun);
     const std::string exe = o.demCore.empty() ? "demCore" : o.demCore;
-    const std::string packing = c.sharedPacking
-        ? (fs::path(c.output)/"packing.h5").string() : std::string();
+    // the shared packing of each replica (packing.h5 for replica 0)
+    auto packingOf = [&](std::size_t replica)
+    {
+        if (!c.sharedPacking) return std::string();
+        const std::string name = replica == 0 ? std::string("packing.h5")
+            : "packing_r" + std::to_string(replica) + ".h5";
+        return (fs::path(c.output)/name).string();
+    };
 
     std::cout << "demCore calibrate: " << c.file << " -> " << c.output << "\n"
               << "  " << c.runs.size() << " run(s), " << jobs
@@ -376,7 +485,7 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     {
         const CampaignRun& r = c.runs[k];
         fs::create_directories(r.dir);
-        const std::string text = runConfigText(c, r, packing);
+        const std::string text = runConfigText(c, r, packingOf(r.replica));
         const bool exists = fs::exists(r.config);
         const bool same = exists && readText(r.config) == text;
         if (!same)
@@ -390,9 +499,27 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         skip[k] = same && fs::exists(fs::path(r.dir)/"done");
     }
 
-    // the packing is prepared once, before the runs: with every core
-    std::vector<std::string> prepCmd = {exe, "prepare", c.base, "-o", packing,
-                                        "-t", std::to_string(cores)};
+    // each replica's packing is prepared once, before the runs: with every
+    // core, from the base (with the replica's seed when it is not the
+    // base's own: a generated configs/packing_r<k>.toml)
+    auto prepCmd = [&](std::size_t replica)
+    {
+        std::string config = c.base;
+        if (replica > 0 || c.seedOverridden)
+        {
+            CampaignRun pr;
+            pr.name = "packing_r" + std::to_string(replica);
+            pr.replica = replica;
+            pr.seed = c.seed + std::int64_t(replica);
+            config = (fs::path(c.output)/"configs"/(pr.name + ".toml"))
+                         .string();
+            const std::string text = runConfigText(c, pr, std::string());
+            if (!fs::exists(config) || readText(config) != text)
+                std::ofstream(config) << text;
+        }
+        return std::vector<std::string>{exe, "prepare", config, "-o",
+            packingOf(replica), "-t", std::to_string(cores)};
+    };
     auto runCmd = [&](std::size_t k)
     {
         std::vector<std::string> a = {exe, "run", c.runs[k].config, "-d",
@@ -403,8 +530,10 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     const fs::path fitDir = fs::path(c.output)/"fit";
     if (o.dryRun)
     {
-        std::cout << "# 1. the shared packing (once)\n";
-        if (c.sharedPacking) std::cout << joinCmd(prepCmd) << "\n";
+        std::cout << "# 1. the shared packing (once per replica)\n";
+        if (c.sharedPacking)
+            for (std::size_t k = 0; k < c.replicas; ++k)
+                std::cout << joinCmd(prepCmd(k)) << "\n";
         std::cout << "# 2. the runs (independent; after 1)\n";
         for (std::size_t k = 0; k < c.runs.size(); ++k)
             std::cout << joinCmd(runCmd(k)) << "\n";
@@ -414,13 +543,19 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         return 0;
     }
 
-    // 1. packing
-    if (c.sharedPacking && !fs::exists(packing))
+    // 1. packings
+    for (std::size_t k = 0; c.sharedPacking && k < c.replicas; ++k)
     {
-        const fs::path log = fs::path(c.output)/"log.prepare";
-        std::cout << "  preparing the shared packing: " << joinCmd(prepCmd)
+        const std::string packing = packingOf(k);
+        if (fs::exists(packing)) continue;
+        const fs::path log = fs::path(c.output)/(k == 0
+            ? std::string("log.prepare")
+            : "log.prepare_r" + std::to_string(k));
+        const std::vector<std::string> cmd = prepCmd(k);
+        std::cout << "  preparing the shared packing (seed "
+                  << c.seed + std::int64_t(k) << "): " << joinCmd(cmd)
                   << "\n" << std::flush;
-        const int rc = waitFor(spawnLogged(prepCmd, log));
+        const int rc = waitFor(spawnLogged(cmd, log));
         if (rc != 0 || !fs::exists(packing))
         {
             std::cerr << "demCore calibrate: packing preparation failed (exit "
@@ -493,14 +628,45 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         CgResult res = coarseGrain(f, c.cg);
         writeCgH5(res, (fs::path(r.dir)/"cg.h5").string());
         writeCgCsv(res, (fs::path(r.dir)/"cg.csv").string());
+        const CgDecorrelation d = decorrelationTime(res);
         std::cout << "  cg " << r.name << ": " << res.nSnapshots
                   << " snapshots, " << res.nCentre << " centre / "
-                  << res.nCritical << " critical cells\n" << std::flush;
+                  << res.nCritical << " critical cells; decorrelation time "
+                  << d.seconds() << " s (" << d.tauSlices() << " of "
+                  << res.slices.nSlices << " slices)\n" << std::flush;
         cgs.push_back(std::move(res));
     }
 
-    // 4. fit, outputs
-    const FitReport rep = fitRheology(cgs, c.fit);
+    // 4. fit (all replicas pooled), the spread between replicas, outputs
+    FitReport rep = fitRheology(cgs, c.fit);
+    for (std::int64_t sd : c.replicaSeeds()) rep.seeds.push_back(std::uint64_t(sd));
+    rep.replicas = c.replicas;
+    if (c.replicas > 1)
+    {
+        FitSettings alone = c.fit;
+        alone.resamples = 0;     // the values only
+        std::vector<FitReport> each;
+        for (std::size_t k = 0; k < c.replicas; ++k)
+        {
+            std::vector<CgResult> part;
+            for (std::size_t q = 0; q < c.runs.size(); ++q)
+                if (c.runs[q].replica == k) part.push_back(cgs[q]);
+            each.push_back(fitRheology(part, alone));
+        }
+        addReplicaSpread(rep, each);
+        std::cout << "  replicas: the coefficients of each realization "
+                     "(seed):\n";
+        for (std::size_t q = 0; q < rh::nCoefficientKeys; ++q)
+        {
+            if (!rep.estimates[q].fitted) continue;
+            std::cout << "    " << std::left << std::setw(9)
+                      << rh::coefficientKeys()[q].key;
+            for (std::size_t k = 0; k < each.size(); ++k)
+                std::cout << " " << std::setw(11)
+                          << each[k].coefficients.*(rh::coefficientKeys()[q].member);
+            std::cout << "\n";
+        }
+    }
     fs::create_directories(fitDir);
     writeCoefficientDictionary(rep, (fitDir/"granularCoefficients").string());
     writeFitH5(rep, cgs, (fitDir/"fit.h5").string());

@@ -15,7 +15,9 @@
 //      <run dir>/done, config unchanged) is not redone, an interrupted one resumes
 //      from its checkpoint (the engine's own resume), a changed config
 //      starts fresh;
-//   4. coarse-grains every run ([cg] settings) and fits them all ([fit]),
+//   4. coarse-grains every run ([cg] settings) and fits them all ([fit]:
+//      sequential stages, joint fit, block-bootstrap errors; with replicas
+//      also each replica alone, for the spread between realizations),
 //      writing CAMPAIGN_DIR/fit/ (granularCoefficients, fit.h5, CSV, PNG),
 //      and prints each run's Bo_g next to the paper's Eq. (Bol) value.
 // --dry-run writes the configurations and prints one command per step
@@ -27,6 +29,7 @@
 
 #include <toml.hpp>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +45,8 @@ struct CampaignRun
     std::vector<std::pair<std::string, toml::value>> overrides;
     std::string dir;
     std::string config;
+    std::size_t replica = 0;     //!< 0 .. replicas-1
+    std::int64_t seed = 1;       //!< run.seed of its packing
 };
 
 struct Campaign
@@ -57,6 +62,13 @@ struct Campaign
     CgSettings cg;
     FitSettings fit;
     std::vector<CampaignRun> runs;
+    //- Independent realizations: every run repeated from `replicas`
+    //  packings, replica k with run.seed = seed + k (runs named
+    //  <name>_r<k> for k > 0, packings packing_r<k>.h5)
+    std::size_t replicas = 1;
+    std::int64_t seed = 1;       //!< the base's run.seed, or --seed
+    bool seedOverridden = false;
+    std::vector<std::int64_t> replicaSeeds() const;
 };
 
 //- Read and check a campaign file; output folder: outputOverride if not
@@ -64,7 +76,8 @@ struct Campaign
 Campaign loadCampaign
 (
     const std::string& path,
-    const std::string& outputOverride = std::string()
+    const std::string& outputOverride = std::string(),
+    const std::int64_t* seedOverride = nullptr
 );
 
 struct CalibrateOptions

@@ -189,6 +189,19 @@ void writeCgH5(const CgResult& res, const std::string& path)
                     {nz, nr});
     }
     f.writeDouble("/derived/gammaDotMax", res.gammaDotMax, {nz});
+    const CgTimeSlices& ts = res.slices;
+    if (!ts.empty())
+    {
+        const hsize_t ns = ts.nSlices;
+        f.createGroup("/slices");
+        f.writeAttribute("/slices", "nComponents",
+                         std::int64_t(CgTimeSlices::nComponents));
+        f.writeDouble("/slices/nSnapshots", ts.nSnapshots, {ns});
+        f.writeDouble("/slices/tFirst", ts.tFirst, {ns});
+        f.writeDouble("/slices/tLast", ts.tLast, {ns});
+        f.writeDoubleAsFloat("/slices/sums", ts.sums,
+                             {ns, CgTimeSlices::nComponents, nz, nr});
+    }
 }
 
 
@@ -342,6 +355,27 @@ CgResult readCgH5(const std::string& path)
         check((res.*(fl.member)).size(), name);
     }
     res.gammaDotMax = f.readDouble("/derived/gammaDotMax").values;
+    if (f.exists("/slices"))
+    {
+        CgTimeSlices& ts = res.slices;
+        ts.nSnapshots = f.readDouble("/slices/nSnapshots").values;
+        ts.tFirst = f.readDouble("/slices/tFirst").values;
+        ts.tLast = f.readDouble("/slices/tLast").values;
+        ts.sums = f.readDouble("/slices/sums").values;
+        ts.nSlices = ts.nSnapshots.size();
+        ts.cells = cells;
+        if (ts.tFirst.size() != ts.nSlices || ts.tLast.size() != ts.nSlices
+         || ts.sums.size() != ts.nSlices*CgTimeSlices::nComponents*cells)
+        {
+            throw std::runtime_error
+            (
+                "file '" + path + "': /slices: " + std::to_string(ts.sums.size())
+              + " sums for " + std::to_string(ts.nSlices) + " slices of "
+              + std::to_string(CgTimeSlices::nComponents) + " x "
+              + std::to_string(cells) + " values"
+            );
+        }
+    }
     res.nIncluded = res.nCentre = res.nCritical = 0;
     for (std::size_t i = 0; i < cells; ++i)
     {

@@ -1,4 +1,5 @@
 #include "coarseGraining.hpp"
+#include "timeSeries.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +66,119 @@ struct Sums
         mvv(cells, Eigen::Matrix3d::Zero()),
         contact(cells, Eigen::Matrix3d::Zero())
     {}
+
+    std::size_t cells() const { return n.size(); }
+
+    void clear()
+    {
+        *this = Sums(cells());
+    }
+
+    void add(const Sums& o)
+    {
+        for (std::size_t c = 0; c < cells(); ++c)
+        {
+            n[c] += o.n[c]; m[c] += o.m[c]; dmdr[c] += o.dmdr[c];
+            dmdz[c] += o.dmdz[c]; vol[c] += o.vol[c]; w[c] += o.w[c];
+            dwdr[c] += o.dwdr[c]; dwdz[c] += o.dwdz[c]; j[c] += o.j[c];
+            mvv[c] += o.mvv[c]; contact[c] += o.contact[c];
+        }
+    }
+
+    // the CgTimeSlices component order (coarseGraining.hpp)
+    static constexpr int symRow[6] = {0, 0, 0, 1, 1, 2};
+    static constexpr int symCol[6] = {0, 1, 2, 1, 2, 2};
+
+    //- Append this slice to out.sums ([component][cell])
+    void pack(std::vector<double>& out) const
+    {
+        const std::size_t nc = cells();
+        const std::size_t o = out.size();
+        out.resize(o + CgTimeSlices::nComponents*nc);
+        double* p = out.data() + o;
+        for (const std::vector<double>* v :
+             {&n, &m, &dmdr, &dmdz, &vol, &w, &dwdr, &dwdz})
+        {
+            std::copy(v->begin(), v->end(), p);
+            p += nc;
+        }
+        for (int d = 0; d < 3; ++d, p += nc)
+            for (std::size_t c = 0; c < nc; ++c) p[c] = j[c](d);
+        for (int q = 0; q < 6; ++q, p += nc)
+            for (std::size_t c = 0; c < nc; ++c)
+                p[c] = mvv[c](symRow[q], symCol[q]);
+        for (int q = 0; q < 6; ++q, p += nc)
+            for (std::size_t c = 0; c < nc; ++c)
+                p[c] = 0.5*(contact[c](symRow[q], symCol[q])
+                          + contact[c](symCol[q], symRow[q]));
+    }
+
+    //- Add weight times a packed slice
+    void addPacked(const double* p, double weight)
+    {
+        const std::size_t nc = cells();
+        for (std::vector<double>* v : {&n, &m, &dmdr, &dmdz, &vol, &w, &dwdr,
+                                       &dwdz})
+        {
+            for (std::size_t c = 0; c < nc; ++c) (*v)[c] += weight*p[c];
+            p += nc;
+        }
+        for (int d = 0; d < 3; ++d, p += nc)
+            for (std::size_t c = 0; c < nc; ++c) j[c](d) += weight*p[c];
+        for (std::vector<Eigen::Matrix3d>* t : {&mvv, &contact})
+        {
+            for (int q = 0; q < 6; ++q, p += nc)
+            {
+                for (std::size_t c = 0; c < nc; ++c)
+                {
+                    const double v = weight*p[c];
+                    (*t)[c](symRow[q], symCol[q]) += v;
+                    if (symRow[q] != symCol[q])
+                        (*t)[c](symCol[q], symRow[q]) += v;
+                }
+            }
+        }
+    }
 };
+
+constexpr int Sums::symRow[6];
+constexpr int Sums::symCol[6];
+
+// The time-averaged fields of res from the sums of nSnapshots snapshots
+void fieldsFromSums(const Sums& S, double nSnapshots, CgResult& res)
+{
+    const std::size_t cells = S.cells();
+    const double inv = 1.0/nSnapshots;
+    res.numberDensity.resize(cells);
+    res.density.resize(cells);
+    res.solidFraction.resize(cells);
+    res.velocity.assign(cells, Eigen::Vector3d::Zero());
+    res.angularVelocity.assign(cells, 0);
+    res.dOmegaDr.assign(cells, 0);
+    res.dOmegaDz.assign(cells, 0);
+    res.stressKinetic.assign(cells, Eigen::Matrix3d::Zero());
+    res.stressContact.resize(cells);
+    res.stress.resize(cells);
+    for (std::size_t ci = 0; ci < cells; ++ci)
+    {
+        res.numberDensity[ci] = S.n[ci]*inv;
+        const double rho = S.m[ci]*inv;
+        res.density[ci] = rho;
+        res.solidFraction[ci] = S.vol[ci]*inv;
+        if (rho > 0)
+        {
+            const Eigen::Vector3d u = S.j[ci]*inv/rho;
+            res.velocity[ci] = u;
+            const double w = S.w[ci]/S.m[ci];
+            res.angularVelocity[ci] = w;
+            res.dOmegaDr[ci] = (S.dwdr[ci] - w*S.dmdr[ci])/S.m[ci];
+            res.dOmegaDz[ci] = (S.dwdz[ci] - w*S.dmdz[ci])/S.m[ci];
+            res.stressKinetic[ci] = S.mvv[ci]*inv - rho*u*u.transpose();
+        }
+        res.stressContact[ci] = S.contact[ci]*inv;
+        res.stress[ci] = res.stressKinetic[ci] + res.stressContact[ci];
+    }
+}
 
 // Cells whose centre lies within the cut-off of (r, z)
 struct CellRange
@@ -417,6 +530,20 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
     const double c = kernel.cutoff();
     const double phiW = res.wedgeAngle;
 
+    // time slices: snapshot k belongs to slice k nSlices / nSnapshots
+    const std::size_t nSlices = settings.maxTimeSlices == 0 ? 0
+        : std::min(use.size(), settings.maxTimeSlices);
+    auto sliceOf = [&](std::size_t k)
+    {
+        return nSlices == 0 ? 0 : k*nSlices/use.size();
+    };
+    CgTimeSlices& TS = res.slices;
+    TS.nSlices = nSlices;
+    TS.cells = cells;
+    Sums T(cells);    // the current slice (all snapshots when none kept)
+    double tSliceFirst = use.front().time;
+    std::size_t inSlice = 0;
+
     for (std::size_t k = 0; k < use.size(); ++k)
     {
         const Snapshot snap = k == 0 ? first : file.read(use[k]);
@@ -459,16 +586,16 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
                     dpr *= scale;
                     dpz *= scale;
                     const std::size_t ci = iz*grid.nr + ir;
-                    S.n[ci] += psi;
-                    S.m[ci] += m*psi;
-                    S.dmdr[ci] += m*dpr;
-                    S.dmdz[ci] += m*dpz;
-                    S.vol[ci] += vol*psi;
-                    S.w[ci] += m*w*psi;
-                    S.dwdr[ci] += m*w*dpr;
-                    S.dwdz[ci] += m*w*dpz;
-                    S.j[ci] += (m*psi)*v;
-                    S.mvv[ci] += (m*psi)*vv;
+                    T.n[ci] += psi;
+                    T.m[ci] += m*psi;
+                    T.dmdr[ci] += m*dpr;
+                    T.dmdz[ci] += m*dpz;
+                    T.vol[ci] += vol*psi;
+                    T.w[ci] += m*w*psi;
+                    T.dwdr[ci] += m*w*dpr;
+                    T.dwdz[ci] += m*w*dpz;
+                    T.j[ci] += (m*psi)*v;
+                    T.mvv[ci] += (m*psi)*vv;
                 }
             }
         }
@@ -510,46 +637,33 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
                             kernel.value(grid.r(ir) - b.r, grid.z(iz) - b.z);
                         if (psi != 0)
                         {
-                            S.contact[iz*grid.nr + ir] += psi*fb;
+                            T.contact[iz*grid.nr + ir] += psi*fb;
                         }
                     }
                 }
             }
         }
+
+        // the slice ends with its last snapshot
+        ++inSlice;
+        if (k + 1 == use.size() || sliceOf(k + 1) != sliceOf(k))
+        {
+            S.add(T);
+            if (nSlices > 0)
+            {
+                T.pack(TS.sums);
+                TS.nSnapshots.push_back(double(inSlice));
+                TS.tFirst.push_back(tSliceFirst);
+                TS.tLast.push_back(use[k].time);
+            }
+            T.clear();
+            inSlice = 0;
+            if (k + 1 < use.size()) tSliceFirst = use[k + 1].time;
+        }
     }
 
     // time averages and the fields
-    const double inv = 1.0/double(use.size());
-    res.numberDensity.resize(cells);
-    res.density.resize(cells);
-    res.solidFraction.resize(cells);
-    res.velocity.assign(cells, Eigen::Vector3d::Zero());
-    res.angularVelocity.assign(cells, 0);
-    res.dOmegaDr.assign(cells, 0);
-    res.dOmegaDz.assign(cells, 0);
-    res.stressKinetic.assign(cells, Eigen::Matrix3d::Zero());
-    res.stressContact.resize(cells);
-    res.stress.resize(cells);
-    for (std::size_t ci = 0; ci < cells; ++ci)
-    {
-        res.numberDensity[ci] = S.n[ci]*inv;
-        const double rho = S.m[ci]*inv;
-        res.density[ci] = rho;
-        res.solidFraction[ci] = S.vol[ci]*inv;
-        if (rho > 0)
-        {
-            const Eigen::Vector3d u = S.j[ci]*inv/rho;
-            res.velocity[ci] = u;
-            const double w = S.w[ci]/S.m[ci];
-            res.angularVelocity[ci] = w;
-            res.dOmegaDr[ci] = (S.dwdr[ci] - w*S.dmdr[ci])/S.m[ci];
-            res.dOmegaDz[ci] = (S.dwdz[ci] - w*S.dmdz[ci])/S.m[ci];
-            res.stressKinetic[ci] = S.mvv[ci]*inv - rho*u*u.transpose();
-        }
-        res.stressContact[ci] = S.contact[ci]*inv;
-        res.stress[ci] = res.stressKinetic[ci] + res.stressContact[ci];
-    }
-
+    fieldsFromSums(S, double(use.size()), res);
     deriveRheology(res);
     return res;
 }
@@ -651,6 +765,116 @@ void deriveRheology(CgResult& res)
             }
         }
     }
+}
+
+
+CgResult resampleInTime(const CgResult& res, const std::vector<double>& weight)
+{
+    const CgTimeSlices& TS = res.slices;
+    if (TS.empty())
+    {
+        throw std::invalid_argument
+        (
+            "coarse-grained run '" + res.source + "' has no time slices "
+            "(coarse-grained with maxTimeSlices = 0, or by an older demCore "
+            "cg): rerun demCore cg to resample it"
+        );
+    }
+    if (weight.size() != TS.nSlices)
+    {
+        throw std::invalid_argument
+        (
+            "resampleInTime: " + std::to_string(weight.size())
+          + " weights for " + std::to_string(TS.nSlices) + " slices"
+        );
+    }
+    Sums S(TS.cells);
+    double nSnap = 0;
+    const std::size_t stride = CgTimeSlices::nComponents*TS.cells;
+    for (std::size_t q = 0; q < TS.nSlices; ++q)
+    {
+        if (weight[q] < 0 || !std::isfinite(weight[q]))
+        {
+            throw std::invalid_argument("resampleInTime: weight of slice "
+                + std::to_string(q) + " is not finite and >= 0");
+        }
+        if (weight[q] == 0) continue;
+        S.addPacked(TS.sums.data() + q*stride, weight[q]);
+        nSnap += weight[q]*TS.nSnapshots[q];
+    }
+    if (!(nSnap > 0))
+    {
+        throw std::invalid_argument("resampleInTime: all weights are zero");
+    }
+    CgResult out;
+    // everything but the slices and the fields
+    out.r = res.r; out.z = res.z; out.nr = res.nr; out.nz = res.nz;
+    out.source = res.source; out.creatorVersion = res.creatorVersion;
+    out.nSnapshots = static_cast<std::size_t>(std::lround(nSnap));
+    out.tFirst = res.tFirst; out.tLast = res.tLast;
+    out.kernel = res.kernel; out.width = res.width; out.cutoff = res.cutoff;
+    out.wedgeAngle = res.wedgeAngle; out.material = res.material;
+    out.surfaceTension = res.surfaceTension;
+    out.contactAngle = res.contactAngle; out.rotationRate = res.rotationRate;
+    out.fillHeight = res.fillHeight; out.includeFixed = res.includeFixed;
+    out.settings = res.settings;
+    fieldsFromSums(S, nSnap, out);
+    deriveRheology(out);
+    return out;
+}
+
+
+CgDecorrelation decorrelationTime(const CgResult& res)
+{
+    CgDecorrelation d;
+    const CgTimeSlices& TS = res.slices;
+    const std::size_t T = TS.nSlices;
+    if (T < 4 || res.criticalState.size() != TS.cells)
+    {
+        return d;
+    }
+    d.sliceDuration = (TS.tLast.back() + TS.tFirst.back()
+                     - TS.tLast.front() - TS.tFirst.front())/(2.0*(T - 1));
+    std::vector<std::size_t> cellsUsed;
+    for (std::size_t c = 0; c < TS.cells; ++c)
+    {
+        if (res.criticalState[c]) cellsUsed.push_back(c);
+    }
+    // the slices' own fields at those cells
+    std::vector<std::vector<double>> mu(cellsUsed.size()),
+                                     gd(cellsUsed.size());
+    std::vector<double> w(T, 0.0);
+    for (std::size_t q = 0; q < T; ++q)
+    {
+        w.assign(T, 0.0);
+        w[q] = 1;
+        const CgResult one = resampleInTime(res, w);
+        for (std::size_t k = 0; k < cellsUsed.size(); ++k)
+        {
+            mu[k].push_back(one.mu[cellsUsed[k]]);
+            gd[k].push_back(one.gammaDot[cellsUsed[k]]);
+        }
+    }
+    auto finiteSeries = [](std::vector<std::vector<double>>& all)
+    {
+        std::vector<std::vector<double>> keep;
+        for (std::vector<double>& x : all)
+        {
+            bool ok = true;
+            for (double v : x) ok = ok && std::isfinite(v);
+            if (ok) keep.push_back(std::move(x));
+        }
+        return keep;
+    };
+    std::size_t window = 0;
+    const std::vector<std::vector<double>> muOk = finiteSeries(mu);
+    const std::vector<std::vector<double>> gdOk = finiteSeries(gd);
+    d.tauMu = integratedAutocorrelationTime(muOk, &window);
+    d.window = window;
+    d.tauGammaDot = integratedAutocorrelationTime(gdOk, &window);
+    d.window = std::max(d.window, window);
+    d.cells = std::min(muOk.size(), gdOk.size());
+    return d;
 }
 
 } // namespace calibration

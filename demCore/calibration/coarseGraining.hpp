@@ -44,6 +44,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -98,6 +99,44 @@ struct CgSettings
     double criticalFraction = 0.1;   //!< critical state: > 0.1 max(z)
     double bedSolidFraction = 0.25;  //!< cells counted in p_mean of Bo_g
     double emptySolidFraction = 0.01;//!< below: no derived values
+
+    //- Time slices kept for resampling (block bootstrap, decorrelation
+    //  time): the window's snapshots in at most this many contiguous groups
+    //  of nearly equal size; 0: none kept
+    std::size_t maxTimeSlices = 64;
+};
+
+//- The sums of the coarse-graining per time slice (a contiguous group of
+//  the window's snapshots). The fields are ratios of these sums, so a
+//  resample in time (each slice taken w_s times) is coarse-grained exactly
+//  like a run of those snapshots: resampleInTime(). Stored in cg.h5 as
+//  32-bit floats (/slices, cg-layout.md).
+struct CgTimeSlices
+{
+    //- Components per cell: n, m, dm/dr, dm/dz, vol, w, dw/dr, dw/dz,
+    //  j (3), sum m v v (6: rr rp rz pp pz zz), contact f b (symmetric
+    //  part, 6, same order)
+    static constexpr std::size_t nComponents = 23;
+    std::size_t nSlices = 0;
+    std::size_t cells = 0;
+    std::vector<double> nSnapshots;      //!< [nSlices]
+    std::vector<double> tFirst, tLast;   //!< [nSlices] first, last snapshot
+    std::vector<double> sums;            //!< [nSlices][nComponents][cells]
+    bool empty() const { return nSlices == 0; }
+};
+
+//- The decorrelation of the coarse-grained fields over the window
+//  (decorrelationTime()): integrated autocorrelation times of mu and of
+//  the shear rate, in slices, from the slices' own fields
+struct CgDecorrelation
+{
+    double tauMu = 0;          //!< [slices]
+    double tauGammaDot = 0;    //!< [slices]
+    double sliceDuration = 0;  //!< [s] mean time between slice centres
+    std::size_t cells = 0;     //!< cells in the average (critical state)
+    std::size_t window = 0;    //!< summation window (Sokal) [slices]
+    double tauSlices() const { return std::max(tauMu, tauGammaDot); }
+    double seconds() const { return tauSlices()*sliceDuration; }
 };
 
 //- Check the settings; "" or a message naming the setting, value, range
@@ -140,6 +179,9 @@ struct CgResult
     double pMean = 0;
     double globalBondNumber = 0;         //!< Bo_g, Eq. (Bo_g)
     std::size_t nCentre = 0, nCritical = 0, nIncluded = 0;
+
+    //- Per-slice sums (empty: none kept, or an older cg.h5)
+    CgTimeSlices slices;
 };
 
 //- Coarse-grain the snapshots of one file; throws with the file name
@@ -148,6 +190,24 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings);
 //- Derived quantities and band flags from the fields (called by
 //  coarseGrain(); public for tests and for re-deriving with new settings)
 void deriveRheology(CgResult& res);
+
+//- The run coarse-grained over its slices taken weight[s] times each
+//  (weights >= 0, not all 0): fields and derived values of the resample;
+//  the slices are not copied. Throws std::invalid_argument without slices
+//  or for a weight vector of the wrong size
+CgResult resampleInTime
+(
+    const CgResult& res,
+    const std::vector<double>& weight
+);
+
+//- Integrated autocorrelation times of mu and gammaDot over the slices,
+//  averaged over the critical-state cells of res (cells with a finite
+//  value in every slice): tau = 1 + 2 sum_{k=1}^{M} rho(k) of the mean
+//  normalised autocorrelation rho, with Sokal's window (the smallest M with
+//  M >= 5 tau(M), at most nSlices/2). Zero cells or fewer than 4 slices:
+//  all zero
+CgDecorrelation decorrelationTime(const CgResult& res);
 
 } // namespace calibration
 } // namespace demcore

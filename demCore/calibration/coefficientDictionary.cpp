@@ -74,10 +74,26 @@ std::string coefficientDictionary
            "fitted by demCore fit\n"
         << "// (calibration " << calibrationVersion() << ") on "
         << utcNow() << ".\n"
-        << "// Each line: value; // +- standard error, points used, stage "
-           "(or 'fixed': not\n"
-        << "// determined by the data, kept at its start value); the "
-           "paper's appendix value.\n\n";
+        << "// Protocol: " << rep.protocol << ". Errors: "
+        << oneLine(rep.bootstrap.method.empty()
+                   ? std::string("naive least-squares covariance")
+                   : rep.bootstrap.method) << ".\n";
+    if (rep.replicas > 1 || !rep.seeds.empty())
+    {
+        os << "// Realizations: " << rep.replicas << " (packing seeds";
+        for (std::uint64_t sd : rep.seeds) os << " " << sd;
+        if (rep.seeds.empty()) os << " not recorded";
+        os << ")" << (rep.replicas > 1 ? "; the error is the larger of the "
+                      "bootstrap's and the replicas' spread / sqrt(N)" : "")
+           << ".\n";
+    }
+    os  << "// Each line: value; // +- standard error (the honest one, see "
+           "above), naive\n"
+        << "// covariance error (cells and snapshots taken as independent), "
+           "points used, stage\n"
+        << "// (or 'fixed': not determined by the data, kept at its start "
+           "value); the paper's\n"
+        << "// appendix value.\n\n";
 
     os << std::setprecision(9);
     for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
@@ -91,8 +107,8 @@ std::string coefficientDictionary
         os << std::setprecision(3);
         if (e.fitted)
         {
-            os << "+- " << e.stdError << ", " << e.nPoints << " points, "
-               << e.stage;
+            os << "+- " << e.stdError << " (naive " << e.stdErrorNaive
+               << "), " << e.nPoints << " points, " << e.stage;
         }
         else
         {
@@ -102,11 +118,42 @@ std::string coefficientDictionary
            << std::setprecision(9);
     }
 
+    if (rep.joint.done && rep.bootstrap.correlation.rows() > 0)
+    {
+        os << "\n// Correlation of the fitted coefficients (bootstrap):\n//   "
+           << std::setw(9) << "";
+        const std::vector<std::string>& K = rep.bootstrap.keys;
+        for (const std::string& k : K) os << std::setw(9) << k;
+        os << "\n" << std::setprecision(2) << std::fixed;
+        for (std::size_t a = 0; a < K.size(); ++a)
+        {
+            os << "//   " << std::setw(9) << K[a];
+            for (std::size_t b = 0; b < K.size(); ++b)
+                os << std::setw(9) << rep.bootstrap.correlation(
+                    Eigen::Index(a), Eigen::Index(b));
+            os << "\n";
+        }
+        os.unsetf(std::ios::fixed);
+    }
+    if (!rep.fixedPoints.empty())
+    {
+        os << "\n// The fitted functions inside the data (stable when the "
+              "coefficients are correlated):\n" << std::setprecision(4);
+        for (const FixedPointValue& f : rep.fixedPoints)
+            os << "//   " << f.function << "(" << f.variable << " = " << f.x
+               << ") = " << f.value << " +- " << f.stdError << "; paper "
+               << f.paper << "\n";
+    }
+    os << std::setprecision(9);
     os << "\n// Fit stages:\n";
     for (const StageResult& s : rep.stages)
     {
         os << "//   " << s.name << " [" << s.formula << "]: "
            << oneLine(s.message) << "\n";
+    }
+    if (!rep.joint.message.empty())
+    {
+        os << "//   joint: " << oneLine(rep.joint.message) << "\n";
     }
     if (!rep.messages.empty())
     {
@@ -129,6 +176,19 @@ std::string coefficientDictionary
            << " snapshots t = " << r.tFirst << " .. " << r.tLast << " s, "
            << r.nCentre << " centre / " << r.nCritical
            << " critical cells\n";
+    }
+    if (!rep.decorrelation.empty())
+    {
+        os << "// Decorrelation (integrated autocorrelation time of mu and "
+              "gammaDot over the critical-state cells) and bootstrap block:\n";
+        for (std::size_t k = 0; k < rep.decorrelation.size(); ++k)
+        {
+            const RunDecorrelation& d = rep.decorrelation[k];
+            os << "//   run " << k << ": tau_int " << d.fields.seconds()
+               << " s (" << d.fields.tauMu << " / " << d.fields.tauGammaDot
+               << " slices of " << d.fields.sliceDuration << " s), block "
+               << d.blockLength << " of " << d.nSlices << " slices\n";
+        }
     }
     os << "\n// *************************************************************"
           "************ //\n";

@@ -1,6 +1,7 @@
 #include "fitOutput.hpp"
 #include "cgOutput.hpp"
 #include "hdf5File.hpp"
+#include "uncertainty.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <stdexcept>
 
 namespace demcore
@@ -21,15 +23,6 @@ namespace
 
 constexpr double pi = 3.14159265358979323846;
 
-std::vector<double> logspace(double a, double b, std::size_t n)
-{
-    std::vector<double> v(n);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-        v[k] = a*std::pow(b/a, double(k)/double(n - 1));
-    }
-    return v;
-}
 
 template<class F>
 void curve(H5File& f, const std::string& g, const std::vector<double>& x,
@@ -39,6 +32,93 @@ void curve(H5File& f, const std::string& g, const std::vector<double>& x,
     for (double v : x) y.push_back(fn(v));
     f.writeDouble(g + "/x", x, {x.size()});
     f.writeDouble(g + "/y", y, {y.size()});
+}
+
+std::vector<double> flat(const Eigen::MatrixXd& m)
+{
+    std::vector<double> v;
+    for (Eigen::Index a = 0; a < m.rows(); ++a)
+        for (Eigen::Index b = 0; b < m.cols(); ++b) v.push_back(m(a, b));
+    return v;
+}
+
+// The joint fit, the bootstrap (covariance, correlation, bands), the
+// decorrelation of every run and the functions at fixed arguments
+void writeUncertainty(H5File& f, const FitReport& rep)
+{
+    const JointFitResult& J = rep.joint;
+    f.createGroup("/joint");
+    f.writeAttribute("/joint", "done", std::int64_t(J.done));
+    f.writeAttribute("/joint", "message", J.message);
+    f.writeAttribute("/joint", "nPoints", std::int64_t(J.nPoints));
+    f.writeAttribute("/joint", "chi2PerDof", J.chi2PerDof);
+    f.writeAttribute("/joint", "weighted", std::int64_t(J.weighted));
+    if (J.done)
+    {
+        const hsize_t m = J.keys.size();
+        f.writeStrings("/joint/keys", J.keys);
+        f.writeDouble("/joint/value", J.values, {m});
+        f.writeDouble("/joint/covarianceNaive", flat(J.covarianceNaive),
+                      {m, m});
+        if (J.covariance.rows() == Eigen::Index(m))
+            f.writeDouble("/joint/covariance", flat(J.covariance), {m, m});
+    }
+    const BootstrapSummary& B = rep.bootstrap;
+    f.createGroup("/bootstrap");
+    f.writeAttribute("/bootstrap", "method", B.method);
+    f.writeAttribute("/bootstrap", "requested", std::int64_t(B.requested));
+    f.writeAttribute("/bootstrap", "succeeded", std::int64_t(B.succeeded));
+    f.writeAttribute("/bootstrap", "seed", std::int64_t(B.seed));
+    if (B.covariance.rows() > 0)
+    {
+        const hsize_t m = B.keys.size();
+        f.writeStrings("/bootstrap/keys", B.keys);
+        f.writeDouble("/bootstrap/covariance", flat(B.covariance), {m, m});
+        f.writeDouble("/bootstrap/correlation", flat(B.correlation), {m, m});
+    }
+    for (const CurveBand& b : B.bands)
+    {
+        const std::string g = "/bands/" + b.function;
+        f.writeDouble(g + "/x", b.x, {b.x.size()});
+        f.writeDouble(g + "/lo", b.lo, {b.lo.size()});
+        f.writeDouble(g + "/hi", b.hi, {b.hi.size()});
+    }
+    std::vector<double> tauMu, tauGd, dt, block, nSl, cells;
+    for (const RunDecorrelation& d : rep.decorrelation)
+    {
+        tauMu.push_back(d.fields.tauMu);
+        tauGd.push_back(d.fields.tauGammaDot);
+        dt.push_back(d.fields.sliceDuration);
+        block.push_back(double(d.blockLength));
+        nSl.push_back(double(d.nSlices));
+        cells.push_back(double(d.fields.cells));
+    }
+    const hsize_t nr = tauMu.size();
+    f.writeDouble("/decorrelation/tauMu", tauMu, {nr});
+    f.writeDouble("/decorrelation/tauGammaDot", tauGd, {nr});
+    f.writeDouble("/decorrelation/sliceDuration", dt, {nr});
+    f.writeDouble("/decorrelation/blockLength", block, {nr});
+    f.writeDouble("/decorrelation/nSlices", nSl, {nr});
+    f.writeDouble("/decorrelation/cells", cells, {nr});
+    std::vector<std::string> fn, var;
+    std::vector<double> x, v, se, pv;
+    for (const FixedPointValue& p : rep.fixedPoints)
+    {
+        fn.push_back(p.function); var.push_back(p.variable);
+        x.push_back(p.x); v.push_back(p.value); se.push_back(p.stdError);
+        pv.push_back(p.paper);
+    }
+    const hsize_t np = fn.size();
+    f.createGroup("/fixedPoints");
+    if (np > 0)
+    {
+        f.writeStrings("/fixedPoints/function", fn);
+        f.writeStrings("/fixedPoints/variable", var);
+        f.writeDouble("/fixedPoints/x", x, {np});
+        f.writeDouble("/fixedPoints/value", v, {np});
+        f.writeDouble("/fixedPoints/stdError", se, {np});
+        f.writeDouble("/fixedPoints/paper", pv, {np});
+    }
 }
 
 std::ofstream openCsv(const std::filesystem::path& p)
@@ -71,7 +151,8 @@ void writeFitH5
     // coefficients, in the order of the core's key table
     const rh::Coefficients paper;
     std::vector<std::string> keys, stage;
-    std::vector<double> value, se, n, paperValue;
+    std::vector<double> value, se, n, paperValue, seNaive, seBoot, seRep,
+                        paperSe;
     std::vector<std::int8_t> fitted;
     for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
     {
@@ -84,8 +165,24 @@ void writeFitH5
         fitted.push_back(e.fitted);
         stage.push_back(e.stage);
         paperValue.push_back(paper.*(key.member));
+        seNaive.push_back(e.fitted ? e.stdErrorNaive : 0.0);
+        seBoot.push_back(e.stdErrorBootstrap);
+        seRep.push_back(e.stdErrorReplicas);
+        paperSe.push_back(paperStandardError(key.key));
     }
     const hsize_t nk = keys.size();
+    f.writeDouble("/coefficients/stdErrorNaive", seNaive, {nk});
+    f.writeDouble("/coefficients/stdErrorBootstrap", seBoot, {nk});
+    f.writeDouble("/coefficients/stdErrorReplicas", seRep, {nk});
+    f.writeDouble("/coefficients/paperStdError", paperSe, {nk});
+    f.writeAttribute("/", "protocol", rep.protocol);
+    f.writeAttribute("/", "errorMethod", rep.bootstrap.method);
+    f.writeAttribute("/", "replicas", std::int64_t(rep.replicas));
+    {
+        std::vector<double> sd(rep.seeds.begin(), rep.seeds.end());
+        if (!sd.empty()) f.writeAttribute("/", "seeds", sd);
+    }
+    writeUncertainty(f, rep);
     f.writeStrings("/coefficients/key", keys);
     f.writeDouble("/coefficients/value", value, {nk});
     f.writeDouble("/coefficients/stdError", se, {nk});
@@ -246,7 +343,9 @@ void writeFitCsv(const FitReport& rep, const std::string& folder)
     const rh::Coefficients paper;
     {
         std::ofstream os = openCsv(dir/"coefficients.csv");
-        os << "key,value,stdError,nPoints,fitted,stage,paper\n";
+        os << "key,value,stdError,nPoints,fitted,stage,paper,stdErrorNaive,"
+              "stdErrorBootstrap,stdErrorReplicas,paperStdError,"
+              "deviationInCombinedErrors\n";
         for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
         {
             const rh::CoefficientKey& key = rh::coefficientKeys()[k];
@@ -254,8 +353,19 @@ void writeFitCsv(const FitReport& rep, const std::string& folder)
             os << key.key << "," << rep.coefficients.*(key.member) << ","
                << (e.fitted ? e.stdError : 0.0) << "," << e.nPoints << ","
                << int(e.fitted) << "," << e.stage << ","
-               << paper.*(key.member) << "\n";
+               << paper.*(key.member) << ","
+               << (e.fitted ? e.stdErrorNaive : 0.0) << ","
+               << e.stdErrorBootstrap << "," << e.stdErrorReplicas << ","
+               << paperStandardError(key.key) << ","
+               << paperDeviation(rep, k) << "\n";
         }
+    }
+    {
+        std::ofstream os = openCsv(dir/"fixedPoints.csv");
+        os << "function,variable,x,value,stdError,paper\n";
+        for (const FixedPointValue& p : rep.fixedPoints)
+            os << p.function << "," << p.variable << "," << p.x << ","
+               << p.value << "," << p.stdError << "," << p.paper << "\n";
     }
     {
         std::ofstream os = openCsv(dir/"points.csv");
@@ -309,6 +419,17 @@ void writeFitCsv(const FitReport& rep, const std::string& folder)
     }
 }
 
+double paperDeviation(const FitReport& rep, std::size_t k)
+{
+    const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+    const CoefficientEstimate& e = rep.estimates[k];
+    if (!e.fitted) return std::numeric_limits<double>::quiet_NaN();
+    const rh::Coefficients paper;
+    const double se = e.stdError, sp = paperStandardError(key.key);
+    const double combined = std::sqrt(se*se + sp*sp);
+    return (rep.coefficients.*(key.member) - paper.*(key.member))/combined;
+}
+
 bool drawPlots(const std::string& fitH5, const std::string& folder)
 {
     const std::string cmd = "/usr/bin/python3 '" DEMCORE_CALIBRATION_SCRIPTS
@@ -349,21 +470,95 @@ void printFitSummary
     const std::ios::fmtflags flags = os.flags();
     const std::streamsize prec = os.precision();
     os << std::setprecision(4)
-       << "  coefficients (value +- standard error [points, stage]; paper "
-          "appendix):\n";
+       << "  protocol: " << rep.protocol << "\n  errors: "
+       << (rep.bootstrap.method.empty() ? std::string("naive covariance")
+                                         : rep.bootstrap.method) << "\n";
+    for (std::size_t k = 0; k < rep.decorrelation.size(); ++k)
+    {
+        const RunDecorrelation& d = rep.decorrelation[k];
+        os << "  decorrelation time " << std::left << std::setw(14)
+           << (k < names.size() ? names[k] : std::to_string(k))
+           << " tau_int = " << d.fields.seconds() << " s (mu "
+           << d.fields.tauMu << ", gammaDot " << d.fields.tauGammaDot
+           << " slices of " << d.fields.sliceDuration << " s, "
+           << d.fields.cells << " cells); block " << d.blockLength << " of "
+           << d.nSlices << " slices\n";
+    }
+    os << "  this fit vs the paper (value +- error; naive covariance error; "
+          "paper appendix +- its error; deviation in combined errors):\n"
+       << "    " << std::left << std::setw(9) << "key" << std::setw(12)
+       << "value" << std::setw(12) << "+- error" << std::setw(12)
+       << "naive" << std::setw(12) << "replicas" << std::setw(20)
+       << "paper" << std::setw(10) << "dev" << "[points, stage]\n";
     for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
     {
         const rh::CoefficientKey& key = rh::coefficientKeys()[k];
         const CoefficientEstimate& e = rep.estimates[k];
-        os << "    " << std::left << std::setw(9) << key.key << std::setw(11)
+        std::ostringstream pp;
+        pp << paper.*(key.member);
+        if (paperStandardError(key.key) > 0)
+            pp << " +- " << paperStandardError(key.key);
+        os << "    " << std::left << std::setw(9) << key.key << std::setw(12)
            << rep.coefficients.*(key.member);
         if (e.fitted)
-            os << " +- " << std::setw(10) << e.stdError << " [" << e.nPoints
-               << ", " << e.stage << "]";
+        {
+            std::ostringstream rs;
+            if (std::isfinite(e.stdErrorReplicas)) rs << e.stdErrorReplicas;
+            else rs << "-";
+            os << std::setw(12) << e.stdError << std::setw(12)
+               << e.stdErrorNaive << std::setw(12) << rs.str()
+               << std::setw(20) << pp.str() << std::setw(10)
+               << paperDeviation(rep, k) << "[" << e.nPoints << ", "
+               << e.stage << "]";
+        }
         else
-            os << " (fixed)";
-        os << "  paper " << paper.*(key.member) << "\n";
+        {
+            os << std::setw(12) << "(fixed)" << std::setw(12) << ""
+               << std::setw(12) << "" << std::setw(20) << pp.str();
+        }
+        os << "\n";
     }
+    const BootstrapSummary& B = rep.bootstrap;
+    if (B.correlation.rows() > 1)
+    {
+        os << "  correlation matrix (bootstrap):\n    " << std::setw(9) << "";
+        for (const std::string& k : B.keys) os << std::setw(9) << k;
+        os << "\n";
+        for (std::size_t a = 0; a < B.keys.size(); ++a)
+        {
+            os << "    " << std::setw(9) << B.keys[a];
+            for (std::size_t b = 0; b < B.keys.size(); ++b)
+            {
+                std::ostringstream c;
+                c << std::fixed << std::setprecision(2)
+                  << B.correlation(Eigen::Index(a), Eigen::Index(b));
+                os << std::setw(9) << c.str();
+            }
+            os << "\n";
+        }
+    }
+    if (rep.joint.done && rep.joint.covarianceNaive.rows() > 1)
+    {
+        os << "  covariance (joint fit, naive):\n";
+        for (Eigen::Index a = 0; a < rep.joint.covarianceNaive.rows(); ++a)
+        {
+            os << "    " << std::setw(9) << rep.joint.keys[std::size_t(a)];
+            for (Eigen::Index b = 0; b < rep.joint.covarianceNaive.cols(); ++b)
+                os << std::setw(11) << rep.joint.covarianceNaive(a, b);
+            os << "\n";
+        }
+    }
+    if (!rep.fixedPoints.empty())
+    {
+        os << "  fitted functions at fixed arguments (bootstrap errors; "
+              "paper):\n";
+        for (const FixedPointValue& f : rep.fixedPoints)
+            os << "    " << f.function << "(" << f.variable << " = " << f.x
+               << ") = " << f.value << " +- " << f.stdError << "   paper "
+               << f.paper << "   diff " << f.value - f.paper << "\n";
+    }
+    if (!rep.joint.message.empty())
+        os << "    joint: " << rep.joint.message << "\n";
     for (const StageResult& s : rep.stages)
         os << "    stage " << s.name << ": " << s.message << "\n";
     for (const std::string& m : rep.messages)

@@ -23,7 +23,8 @@ void writeFitH5
     const std::string& path
 );
 
-//- coefficients.csv, points.csv, runs.csv, shearBand.csv in folder
+//- coefficients.csv, fixedPoints.csv, points.csv, runs.csv, shearBand.csv
+//  in folder
 void writeFitCsv(const FitReport& report, const std::string& folder);
 
 //- The PNG plots (scripts/plotCalibration.py with Debian's /usr/bin/python3);
@@ -39,6 +40,10 @@ void printFitSummary
     const FitReport& report,
     const std::vector<std::string>& runNames
 );
+
+//- (value - paper) / sqrt(error^2 + paper error^2) of coefficient k (the
+//  key table's order); NaN when not fitted
+double paperDeviation(const FitReport& report, std::size_t k);
 
 //- The paper's Eq. (Bol) Bo_g for a surface tension of Eq. (Surf), or -1
 double paperGlobalBondNumber(double surfaceTension);

@@ -453,6 +453,16 @@ void H5File::writeDouble
     writeNumeric(dataset, v, shape, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
 }
 
+void H5File::writeDoubleAsFloat
+(
+    const std::string& dataset,
+    const std::vector<double>& v,
+    const std::vector<hsize_t>& shape
+)
+{
+    writeNumeric(dataset, v, shape, H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE);
+}
+
 void H5File::writeInt8
 (
     const std::string& dataset,

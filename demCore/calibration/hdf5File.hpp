@@ -98,6 +98,13 @@ public:
         const std::vector<double>& v,
         const std::vector<hsize_t>& shape
     );
+    //- Doubles stored as 32-bit floats (read back with readDouble)
+    void writeDoubleAsFloat
+    (
+        const std::string& dataset,
+        const std::vector<double>& v,
+        const std::vector<hsize_t>& shape
+    );
     void writeInt8
     (
         const std::string& dataset,

@@ -1,5 +1,6 @@
 #include "rheologyFit.hpp"
 #include "levenbergMarquardt.hpp"
+#include "uncertainty.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,18 @@ const char* keyOf(Member m)
     return rh::coefficientKeys()[keyIndex(m)].key;
 }
 
+Member memberOf(const std::string& key)
+{
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        if (key == rh::coefficientKeys()[k].key)
+        {
+            return rh::coefficientKeys()[k].member;
+        }
+    }
+    throw std::invalid_argument("fit: unknown coefficient key '" + key + "'");
+}
+
 // search bounds of each coefficient (inside validate()'s ranges)
 void boundsOf(Member m, double& lo, double& hi)
 {
@@ -65,13 +78,6 @@ struct Stage
     std::function<double(const rh::Coefficients&, const FitPoint&)> model;
 };
 
-std::string str(double v)
-{
-    std::ostringstream os;
-    os.precision(4);
-    os << v;
-    return os.str();
-}
 
 void runStage
 (
@@ -117,8 +123,26 @@ void runStage
         msg << "no data for this stage: coefficients kept";
     }
 
+    // a forced choice (bootstrap resamples): exactly those keys, no checks
+    std::vector<std::vector<Member>> candidates = st.candidates;
+    const auto forced = set.forcedStageKeys.find(st.name);
+    const bool isForced = forced != set.forcedStageKeys.end();
+    if (isForced)
+    {
+        candidates.clear();
+        if (!forced->second.empty())
+        {
+            std::vector<Member> keys;
+            for (const std::string& k : forced->second)
+            {
+                keys.push_back(memberOf(k));
+            }
+            candidates.push_back(keys);
+        }
+    }
+
     bool done = false;
-    for (const std::vector<Member>& cand : st.candidates)
+    for (const std::vector<Member>& cand : candidates)
     {
         if (pts.empty())
         {
@@ -185,25 +209,29 @@ void runStage
             continue;
         }
         std::string why;
-        if (!f.covarianceOk)
+        if (isForced)
+        {
+            // accepted as it is: the spread over resamples is the error
+        }
+        else if (!f.covarianceOk)
         {
             why = "undetermined (singular covariance)";
         }
-        for (std::size_t k = 0; k < m && why.empty(); ++k)
+        for (std::size_t k = 0; k < m && why.empty() && !isForced; ++k)
         {
             const Eigen::Index e = static_cast<Eigen::Index>(k);
             const double v = f.params(e), se = f.standardErrors(e);
             if (!(se <= set.maxRelativeError*std::abs(v)))
             {
-                why = std::string(keyOf(cand[k])) + " = " + str(v) + " +- "
-                    + str(se) + " (relative error above "
-                    + str(set.maxRelativeError) + ")";
+                why = std::string(keyOf(cand[k])) + " = " + shortNumber(v) + " +- "
+                    + shortNumber(se) + " (relative error above "
+                    + shortNumber(set.maxRelativeError) + ")";
             }
             else if (v <= pb.lower(e)*(1 + 1e-9) + 1e-300
                   || v >= pb.upper(e)*(1 - 1e-9))
             {
                 why = std::string(keyOf(cand[k])) + " at its search bound "
-                    + str(v);
+                    + shortNumber(v);
             }
         }
         const rh::Coefficients c = coeffsOf(f.params);
@@ -224,6 +252,7 @@ void runStage
             CoefficientEstimate& est = rep.estimates[ki];
             est.value = c.*(cand[k]);
             est.stdError = f.standardErrors(static_cast<Eigen::Index>(k));
+            est.stdErrorNaive = est.stdError;
             est.nPoints = pts.size();
             est.fitted = true;
             est.stage = st.name;
@@ -245,6 +274,32 @@ void runStage
 } // namespace
 
 
+std::vector<double> logspace(double a, double b, std::size_t n)
+{
+    std::vector<double> v(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        v[k] = a*std::pow(b/a, double(k)/double(n - 1));
+    }
+    return v;
+}
+
+
+std::string shortNumber(double v)
+{
+    std::ostringstream os;
+    os.precision(4);
+    os << v;
+    return os.str();
+}
+
+
+void coefficientSearchBounds(const std::string& key, double& lo, double& hi)
+{
+    boundsOf(memberOf(key), lo, hi);
+}
+
+
 std::vector<FitPoint> fitPoints(const std::vector<CgResult>& runs)
 {
     std::vector<FitPoint> pts;
@@ -264,6 +319,7 @@ std::vector<FitPoint> fitPoints(const std::vector<CgResult>& runs)
                 }
                 FitPoint p;
                 p.run = k;
+                p.cell = c;
                 p.r = cg.r[ir];
                 p.z = cg.z[iz];
                 p.I = cg.I[c];
@@ -304,7 +360,7 @@ PowerLawFit fitPowerLaw
     if (I.size() < 4)
     {
         out.message = std::to_string(I.size()) + " band-centre points with "
-                      "p* >= " + str(pStarLarge) + " (need 4)";
+                      "p* >= " + shortNumber(pStarLarge) + " (need 4)";
         return out;
     }
     LmProblem pb;
@@ -344,16 +400,14 @@ PowerLawFit fitPowerLaw
 }
 
 
-FitReport fitRheology
+FitReport fitSequential
 (
-    const std::vector<CgResult>& runs,
+    const std::vector<FitPoint>& points,
+    std::size_t nDry,
+    std::size_t nWet,
     const FitSettings& set
 )
 {
-    if (runs.empty())
-    {
-        throw std::invalid_argument("fit: no coarse-grained runs given");
-    }
     const std::string v = rh::validate(set.start);
     if (!v.empty())
     {
@@ -366,13 +420,8 @@ FitReport fitRheology
         rep.estimates[k].value = set.start.*(rh::coefficientKeys()[k].member);
         rep.estimates[k].stage = "fixed";
     }
-    rep.points = fitPoints(runs);
+    rep.points = points;
 
-    std::size_t nDry = 0, nWet = 0;
-    for (const CgResult& cg : runs)
-    {
-        (cg.material.capillaryForceMax == 0 ? nDry : nWet) += 1;
-    }
     if (nDry == 0)
     {
         rep.messages.push_back
@@ -537,6 +586,29 @@ FitReport fitRheology
             rep.messages = keep;
         }
     }
+
+    return rep;
+}
+
+
+FitReport fitRheology
+(
+    const std::vector<CgResult>& runs,
+    const FitSettings& set
+)
+{
+    if (runs.empty())
+    {
+        throw std::invalid_argument("fit: no coarse-grained runs given");
+    }
+    std::size_t nDry = 0, nWet = 0;
+    for (const CgResult& cg : runs)
+    {
+        (cg.material.capillaryForceMax == 0 ? nDry : nWet) += 1;
+    }
+    FitReport rep = fitSequential(fitPoints(runs), nDry, nWet, set);
+    rep.protocol = "sequential";
+    estimateUncertainty(runs, set, rep);   // and the joint fit
 
     // per run: summary, power law, shear band
     for (std::size_t k = 0; k < runs.size(); ++k)

@@ -34,7 +34,12 @@
 
 #include "rheologyCore.H"
 
+#include <Eigen/Core>
+
 #include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,6 +53,7 @@ namespace rh = granular::rheology;
 struct FitPoint
 {
     std::size_t run = 0;
+    std::size_t cell = 0;             //!< index iz*nr + ir in its run
     double r = 0, z = 0;
     double I = 0, pStar = 0, pgStar = 0, Bo = 0, mu = 0, etaStar = 0;
     bool centre = false, critical = false, dry = true;
@@ -63,6 +69,15 @@ struct FitSettings
     double maxRelativeError = 1.0;
     std::size_t minPointsPerParameter = 3;
     int nPasses = 3;                  //!< 1: the paper's single pass
+
+    //- The joint refinement of all fitted coefficients (uncertainty.hpp)
+    bool jointFit = true;
+    //- Bootstrap resamples of the error estimate (0: naive errors only)
+    std::size_t resamples = 200;
+    std::uint64_t bootstrapSeed = 20170413;
+    //- Stage name -> the keys it fits, no fallback, no acceptance checks
+    //  (the bootstrap refits each resample with the full fit's choice)
+    std::map<std::string, std::vector<std::string>> forcedStageKeys;
 };
 
 struct StageResult
@@ -80,7 +95,14 @@ struct StageResult
 struct CoefficientEstimate
 {
     double value = 0;
+    //- The reported error: the bootstrap's (and the replicas' spread, the
+    //  larger of the two) when available, else the naive one
     double stdError = 0;
+    //- From the covariance of the last fit that set the value (sequential
+    //  stage or joint fit), cells and snapshots taken as independent
+    double stdErrorNaive = 0;
+    double stdErrorBootstrap = std::numeric_limits<double>::quiet_NaN();
+    double stdErrorReplicas = std::numeric_limits<double>::quiet_NaN();
     std::size_t nPoints = 0;
     bool fitted = false;
     std::string stage;
@@ -106,6 +128,57 @@ struct RunSummary
     ShearBandAnalysis band;
 };
 
+//- Decorrelation of one run's fields and the bootstrap's block length
+struct RunDecorrelation
+{
+    CgDecorrelation fields;
+    std::size_t nSlices = 0;
+    std::size_t blockLength = 0;      //!< [slices]
+};
+
+//- The joint refinement: every fitted coefficient at once, least squares on
+//  mu over the points of all stages, weights 1/sigma_mu of each cell
+struct JointFitResult
+{
+    bool done = false;
+    std::string message;
+    std::vector<std::string> keys;
+    std::vector<double> values;
+    std::size_t nPoints = 0;
+    double chi2PerDof = 0;
+    bool weighted = false;            //!< bootstrap sigma_mu per cell
+    Eigen::MatrixXd covarianceNaive;  //!< s^2 (J^T J)^-1
+    Eigen::MatrixXd covariance;       //!< bootstrap (empty: none)
+};
+
+//- A fitted function at a fixed argument inside the data's range: stable
+//  when the coefficients are correlated
+struct FixedPointValue
+{
+    std::string function;             //!< mu_I, f_g, f_c, f_q
+    std::string variable;             //!< I, pg*, Bo
+    double x = 0, value = 0;
+    double stdError = std::numeric_limits<double>::quiet_NaN();
+    double paper = 0;                 //!< the paper's appendix function
+};
+
+//- The bootstrap's confidence band of a fitted curve (16 and 84 % points)
+struct CurveBand
+{
+    std::string function;
+    std::vector<double> x, lo, hi;
+};
+
+struct BootstrapSummary
+{
+    std::size_t requested = 0, succeeded = 0;
+    std::uint64_t seed = 0;
+    std::string method;               //!< one line, for the dictionary
+    std::vector<std::string> keys;    //!< the resampled coefficients
+    Eigen::MatrixXd covariance, correlation;
+    std::vector<CurveBand> bands;
+};
+
 struct FitReport
 {
     rh::Coefficients coefficients;
@@ -114,12 +187,42 @@ struct FitReport
     std::vector<RunSummary> runs;
     std::vector<FitPoint> points;
     std::vector<std::string> messages;
+
+    std::string protocol = "sequential";  //!< "sequential + joint" ...
+    JointFitResult joint;
+    std::vector<RunDecorrelation> decorrelation;   //!< per run
+    BootstrapSummary bootstrap;
+    std::vector<FixedPointValue> fixedPoints;
+    std::size_t replicas = 1;             //!< independent realizations pooled
+    std::vector<std::uint64_t> seeds;     //!< of the realizations, if known
 };
+
+//- A number with 4 significant digits, for messages
+std::string shortNumber(double v);
+
+//- n points from a to b, equally spaced in log (the curves of the plots)
+std::vector<double> logspace(double a, double b, std::size_t n);
+
+//- The fit's search bounds of a coefficient (inside validate()'s ranges);
+//  throws std::invalid_argument for an unknown key
+void coefficientSearchBounds(const std::string& key, double& lo, double& hi);
 
 //- The data points of the runs (included cells with finite mu, I, p > 0)
 std::vector<FitPoint> fitPoints(const std::vector<CgResult>& runs);
 
-//- The whole sequence; throws std::invalid_argument for no runs
+//- The sequential stages only (no joint fit, no bootstrap, no per-run
+//  analysis): coefficients, estimates with naive errors, stages
+FitReport fitSequential
+(
+    const std::vector<FitPoint>& points,
+    std::size_t nDry,
+    std::size_t nWet,
+    const FitSettings& settings
+);
+
+//- The whole fit: sequential stages, the joint fit, the block bootstrap of
+//  the errors (uncertainty.hpp), the per-run analysis; throws
+//  std::invalid_argument for no runs
 FitReport fitRheology
 (
     const std::vector<CgResult>& runs,

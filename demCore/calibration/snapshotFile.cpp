@@ -136,12 +136,18 @@ SnapshotFile::SnapshotFile(const std::string& path)
 
 std::vector<SnapshotEntry> SnapshotFile::window(double tStart, double tEnd) const
 {
-    // a snapshot written at t = tStart up to round-off belongs to the window
-    const double eps = 1e-9*std::max(1.0, std::abs(tStart));
+    // a snapshot written at t = tStart or tEnd up to round-off belongs to
+    // the window (an infinite bound has no round-off: with the default
+    // tStart = -inf the tolerance was infinite and tEnd was ignored)
+    auto eps = [](double t)
+    {
+        return std::isfinite(t) ? 1e-9*std::max(1.0, std::abs(t)) : 0.0;
+    };
+    const double lo = tStart - eps(tStart), hi = tEnd + eps(tEnd);
     std::vector<SnapshotEntry> w;
     for (const SnapshotEntry& e : entries_)
     {
-        if (e.time >= tStart - eps && e.time <= tEnd + eps)
+        if (e.time >= lo && e.time <= hi)
         {
             w.push_back(e);
         }

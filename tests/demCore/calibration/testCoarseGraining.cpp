@@ -518,3 +518,109 @@ TEST(CoarseGraining, OutputRoundTripAndBadInput)
     EXPECT_THROW(coarseGrain(SnapshotFile(file), s), std::invalid_argument);
     EXPECT_THROW(SnapshotFile("no_such_file.h5"), std::runtime_error);
 }
+
+
+TEST(CoarseGraining, TimeSlicesResampleExactly)
+{
+    // six frames of a differentially rotating lattice with one contact whose
+    // force changes per frame, kept as three slices of two frames: all
+    // slices once give the full coarse-graining; slice 0 twice gives the
+    // coarse-graining of its two frames alone (a window cut there)
+    const double a = 2e-3;
+    synthetic::Run run = baseRun();
+    synthetic::Frame fr;
+    lattice(run, fr, a, 0.9e-3, 0.03, 0.09, 0.0, 0.03, 2000);
+    const double phi = wedge/2, r0 = 0.06, z0 = 0.015, delta = 0.99e-3;
+    const std::size_t nLattice = fr.position.size();
+    run.addParticle(1e-3, 2000);
+    run.addParticle(1e-3, 2000);
+    const Vec er = {std::cos(phi), std::sin(phi), 0};
+    for (int f = 0; f < 6; ++f)
+    {
+        synthetic::Frame k = fr;
+        k.time = 0.1*f;
+        k.position.push_back(cart(r0 + delta, phi, z0));
+        k.position.push_back(cart(r0 - delta, phi, z0));
+        k.velocity.resize(nLattice + 2, {0, 0, 0});
+        const double b = 1.0 + 0.3*f;       // the shear rate varies in time
+        for (std::size_t i = 0; i < nLattice; ++i)
+        {
+            const double x = k.position[i][0], y = k.position[i][1];
+            const double r = std::hypot(x, y), ph = std::atan2(y, x);
+            k.velocity[i] = cylVel(ph, 0, (0.05 + b*(r - 0.06))*r, 0);
+        }
+        const double F = 0.02*(1 + 0.5*f);
+        synthetic::Contact c;
+        c.i = int(nLattice); c.j = int(nLattice) + 1;
+        c.force = {F*er[0], F*er[1], 0.3*F};
+        c.branch = {2*delta*er[0], 2*delta*er[1], 0};
+        c.point = cart(r0, phi, z0);
+        k.contacts.push_back(c);
+        run.frames.push_back(k);
+    }
+    const std::string file = synthetic::tempName("slices");
+    synthetic::write(run, file);
+    CgSettings s = settingsFor(0.03, 0.09, 0.0, 0.03, 24, 12, 2e-3);
+    s.maxTimeSlices = 3;
+    const CgResult res = coarseGrain(SnapshotFile(file), s);
+    ASSERT_EQ(res.slices.nSlices, 3u);
+    EXPECT_EQ(res.slices.nSnapshots, (std::vector<double>{2, 2, 2}));
+    EXPECT_DOUBLE_EQ(res.slices.tFirst[1], 0.2);
+    EXPECT_DOUBLE_EQ(res.slices.tLast[1], 0.3);
+
+    auto relDiff = [](const CgResult& x, const CgResult& y)
+    {
+        double worst = 0, scaleS = 0, scaleG = 0;
+        for (std::size_t c = 0; c < x.stress.size(); ++c)
+        {
+            scaleS = std::max(scaleS, x.stress[c].norm());
+            scaleG = std::max(scaleG, std::abs(x.dOmegaDr[c]));
+        }
+        for (std::size_t c = 0; c < x.stress.size(); ++c)
+        {
+            // deriveRheology uses the symmetric part (the slices keep it)
+            const Eigen::Matrix3d d = x.stress[c] - y.stress[c];
+            worst = std::max(worst, 0.5*(d + d.transpose()).norm()/scaleS);
+            worst = std::max(worst, std::abs(x.dOmegaDr[c] - y.dOmegaDr[c])
+                                    /scaleG);
+            worst = std::max(worst, std::abs(x.solidFraction[c]
+                                             - y.solidFraction[c]));
+        }
+        return worst;
+    };
+    // the slices carry the sums in double until written: exact to rounding
+    const CgResult all = resampleInTime(res, {1, 1, 1});
+    EXPECT_LT(relDiff(res, all), 1e-12);
+    EXPECT_EQ(all.nSnapshots, 6u);
+    CgSettings first = s;
+    first.tEnd = 0.15;
+    const CgResult direct = coarseGrain(SnapshotFile(file), first);
+    ASSERT_EQ(direct.nSnapshots, 2u) << direct.tFirst << " " << direct.tLast;
+    const CgResult twice = resampleInTime(res, {2, 0, 0});
+    EXPECT_LT(relDiff(direct, twice), 1e-12);
+    EXPECT_GT(relDiff(res, twice), 0.05);     // the slices do differ
+    // written as 32-bit floats: equal to float precision after a round trip
+    const std::string h5 = synthetic::tempName("slices_cg");
+    writeCgH5(res, h5);
+    const CgResult back = readCgH5(h5);
+    ASSERT_EQ(back.slices.nSlices, 3u);
+    EXPECT_LT(relDiff(res, resampleInTime(back, {1, 1, 1})), 1e-6);
+    // bad weights
+    EXPECT_THROW(resampleInTime(res, {1, 1}), std::invalid_argument);
+    EXPECT_THROW(resampleInTime(res, {0, 0, 0}), std::invalid_argument);
+    EXPECT_THROW(resampleInTime(res, {1, -1, 1}), std::invalid_argument);
+    CgResult none = res;
+    none.slices = CgTimeSlices();
+    try
+    {
+        resampleInTime(none, {});
+        ADD_FAILURE() << "no throw";
+    }
+    catch (const std::invalid_argument& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("no time slices"),
+                  std::string::npos) << e.what();
+    }
+    // the decorrelation of three slices is not defined (fewer than 4)
+    EXPECT_EQ(decorrelationTime(res).tauSlices(), 0);
+}

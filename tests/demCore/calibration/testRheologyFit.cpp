@@ -207,7 +207,11 @@ TEST(RheologyFit, NoWetRunAndNarrowInertialRange)
         const double p = (10 + 100*U(gen))*2000*2.2e-3*9.81;  // p* < 0.09
         dry.add(I, p, muOf(c, dry.cg.material, I, p, N(gen)), true, true);
     }
-    const FitReport rep = fitRheology({dry.cg});
+    // the sequential stages' choice (the joint fit trades mu_o against f_q
+    // on so narrow a range; it is tested on its own)
+    FitSettings seq;
+    seq.jointFit = false;
+    const FitReport rep = fitRheology({dry.cg}, seq);
     auto est = [&](double rh::Coefficients::* m) -> const CoefficientEstimate&
     {
         for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
