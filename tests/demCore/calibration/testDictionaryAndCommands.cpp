@@ -3,6 +3,7 @@
 // core's table, and reads back every value. And the commands end to end:
 // demCoreCalibrate cg on a synthetic snapshot file, then fit, write every
 // promised output.
+#include "campaignTestSupport.hpp"
 #include "coefficientDictionary.hpp"
 #include "rheologyFit.hpp"
 #include "syntheticSnapshots.hpp"
@@ -23,36 +24,8 @@ using namespace demcore::calibration;
 namespace rh = granular::rheology;
 namespace fs = std::filesystem;
 
-namespace
-{
-
-// Run a shell command, return its stdout; status through rc
-std::string shell(const std::string& cmd, int& rc)
-{
-    std::string out;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p)
-    {
-        rc = -1;
-        return out;
-    }
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-    {
-        out.append(buf.data(), n);
-    }
-    rc = pclose(p);
-    return out;
-}
-
-std::string foam(const std::string& args, int& rc)
-{
-    return shell("bash -c '. \"" GRANULAR_PROJECT_DIR "/etc/bashrc\" && "
-                 + args + "' 2>&1", rc);
-}
-
-} // namespace
+using campaignTest::foam;
+using campaignTest::shell;
 
 
 TEST(CoefficientDictionary, FoamDictionaryParsesItAndEveryValueRoundTrips)

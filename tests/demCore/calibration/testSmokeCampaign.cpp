@@ -3,6 +3,8 @@
 // dry and a wet run prints one command per run with --dry-run, then runs
 // prepare -> runs -> cg -> fit, writes the dictionary, fit.h5, CSV and PNG,
 // reports each run's Bo_g, and a second call does not redo the runs.
+#include "campaignTestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -17,31 +19,8 @@
 
 namespace fs = std::filesystem;
 
-namespace
-{
-
-std::string shell(const std::string& cmd, int& rc)
-{
-    std::string out;
-    FILE* p = popen(cmd.c_str(), "r");
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while (p && (n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-        out.append(buf.data(), n);
-    rc = p ? pclose(p) : -1;
-    return out;
-}
-
-std::size_t count(const std::string& text, const std::string& what)
-{
-    std::size_t n = 0;
-    for (std::size_t p = text.find(what); p != std::string::npos;
-         p = text.find(what, p + 1))
-        ++n;
-    return n;
-}
-
-} // namespace
+using campaignTest::count;
+using campaignTest::shell;
 
 
 TEST(SmokeCampaign, DryRunThenCalibrateThenResume)
@@ -49,21 +28,7 @@ TEST(SmokeCampaign, DryRunThenCalibrateThenResume)
     const fs::path dir = fs::absolute("smokeCampaign");
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::ofstream(dir/"smokeCell.toml")
-        << "[run]\nduration = 0.03\nsnapshotInterval = 0.005\n"
-           "snapshotStart = 0.005\ncheckpointInterval = 0.01\n"
-           "logInterval = 30.0\n"
-           "[geometry]\ninnerRadius = 0.0147\nsplitRadius = 0.024\n"
-           "outerRadius = 0.032\nfillHeight = 0.008\nrotationRate = 1.0\n"
-           "[preparation]\nsettleMaxTime = 0.3\nsettleEnergyRatio = 1e-3\n";
-    std::ofstream(dir/"smoke.toml")
-        << "[campaign]\nbase = \"smokeCell.toml\"\noutput = \"out\"\n"
-           "threadsPerRun = 1\n"
-           "[cg]\ntStart = 0.0\nnr = 20\nnz = 12\n"
-           "excludeR = [0.016, 0.031]\nexcludeZ = [0.001, 0.007]\n"
-           "[[runs]]\nname = \"dry\"\n"
-           "[[runs]]\nname = \"wet\"\n\"contact.adhesion\" = \"willett\"\n"
-           "\"liquidBridge.surfaceTension\" = 0.1\n";
+    campaignTest::writeSmokeCampaign(dir);
     const std::string exe = DEMCORE_EXE;
     const std::string cmd = "cd " + dir.string() + " && " + exe
                           + " calibrate smoke.toml -o " + (dir/"out").string();
