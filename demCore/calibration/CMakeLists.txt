@@ -39,6 +39,7 @@ add_library(demCoreCalibration STATIC
     fitOutput.cpp
     coefficientDictionary.cpp
     campaign.cpp
+    slurmScript.cpp
     calibrationCommands.cpp
 )
 add_library(demcore::calibration ALIAS demCoreCalibration)

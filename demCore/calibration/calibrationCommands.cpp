@@ -7,6 +7,7 @@
 #include "fitOutput.hpp"
 #include "rheologyFit.hpp"
 #include "shearBandFit.hpp"
+#include "slurmScript.hpp"
 
 
 #include <algorithm>
@@ -310,6 +311,7 @@ void addCalibrate(CLI::App& app)
     {
         std::string campaign;
         std::string output;
+        std::vector<std::string> emit;
         CalibrateOptions o;
     };
     auto o = std::make_shared<Options>();
@@ -327,6 +329,10 @@ void addCalibrate(CLI::App& app)
     cal->add_flag("--dry-run", o->o.dryRun,
                   "write the run configurations and print one command per "
                   "run (for a scheduler); run nothing");
+    cal->add_option("--emit", o->emit,
+                    "write job scripts for a scheduler into DIR instead of "
+                    "running (KIND: slurm; slurmScript.hpp)")
+        ->expected(2)->type_name("KIND DIR")->excludes("--dry-run");
     cal->add_option("-j,--jobs", o->o.jobs,
                     "runs at a time (default: the campaign's, else cores / "
                     "threadsPerRun)");
@@ -348,6 +354,12 @@ void addCalibrate(CLI::App& app)
             }
             const Campaign c = loadCampaign(file, o->output);
             CalibrateOptions opt = o->o;
+            if (!o->emit.empty())
+            {
+                opt.emitKind = o->emit[0];
+                opt.emitDir = o->emit[1];
+                checkEmitTarget(opt.emitKind, opt.emitDir);
+            }
             if (opt.demCore.empty()) opt.demCore = defaultDemCore();
             if (calibrate(c, opt) != 0) throw CLI::RuntimeError(1);
         });

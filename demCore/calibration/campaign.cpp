@@ -2,6 +2,7 @@
 #include "cgOutput.hpp"
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
+#include "slurmScript.hpp"
 
 #include <toml.hpp>
 
@@ -389,6 +390,8 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         // the engine writes <run>/done at the end of a completed run
         skip[k] = same && fs::exists(fs::path(r.dir)/"done");
     }
+
+    if (!o.emitKind.empty()) return emitScripts(c, o);
 
     // the packing is prepared once, before the runs: with every core
     std::vector<std::string> prepCmd = {exe, "prepare", c.base, "-o", packing,

@@ -19,7 +19,8 @@
 //      writing CAMPAIGN_DIR/fit/ (granularCoefficients, fit.h5, CSV, PNG),
 //      and prints each run's Bo_g next to the paper's Eq. (Bol) value.
 // --dry-run writes the configurations and prints one command per step
-// (packing, each run, cg, fit), so a scheduler can spread them.
+// (packing, each run, cg, fit), so a scheduler can spread them; --emit
+// slurm DIR writes them as Slurm jobs instead (slurmScript.hpp).
 #pragma once
 
 #include "coarseGraining.hpp"
@@ -73,6 +74,8 @@ struct CalibrateOptions
     int jobs = 0;                //!< overrides the campaign's when > 0
     std::string demCore;         //!< the engine's executable
     bool noPlots = false;
+    std::string emitKind;        //!< --emit KIND DIR: write job scripts
+    std::string emitDir;         //!<   instead of running (slurmScript.hpp)
 };
 
 //- The whole campaign; returns 0 when every stage succeeded
