@@ -14,7 +14,7 @@ function(calibration_add_test name)
         CALIBRATION_SCRIPTS="${CMAKE_CURRENT_LIST_DIR}/../../../demCore/calibration/scripts")
     add_dependencies(${name} demCoreCalibrate)
     # one label per suite (gtest_discover_tests passes one value per
-    # property): "calibration", or the given one (smoke)
+    # property): "calibration", or the given one (smoke, long)
     set(label calibration)
     if(arg_LABEL)
         set(label ${arg_LABEL})
@@ -36,4 +36,11 @@ if(TARGET demCore)
     target_compile_definitions(testSmokeCampaign PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>")
     add_dependencies(testSmokeCampaign demCore)
+    # a real single-node Slurm on localhost (localSlurm.sh: installs and
+    # starts it, as root): only with ./Alltest --full
+    calibration_add_test(testSlurmCampaign SOURCES testSlurmCampaign.cpp
+                         LABEL long)
+    target_compile_definitions(testSlurmCampaign PRIVATE
+        DEMCORE_EXE="$<TARGET_FILE:demCore>")
+    add_dependencies(testSlurmCampaign demCore)
 endif()
