@@ -3,6 +3,7 @@
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
 #include "uncertainty.hpp"
+#include "slurmScript.hpp"
 
 #include <toml.hpp>
 
@@ -210,6 +211,35 @@ std::string runConfigText
 }
 
 } // namespace
+
+
+std::string packingPath(const Campaign& c, std::size_t replica)
+{
+    const std::string name = replica == 0 ? std::string("packing.h5")
+        : "packing_r" + std::to_string(replica) + ".h5";
+    return (fs::path(c.output)/name).string();
+}
+
+
+std::string packingConfig(const Campaign& c, std::size_t replica)
+{
+    if (replica == 0 && !c.seedOverridden)
+    {
+        return c.base;
+    }
+    CampaignRun pr;
+    pr.name = "packing_r" + std::to_string(replica);
+    pr.replica = replica;
+    pr.seed = c.seed + std::int64_t(replica);
+    const fs::path config = fs::path(c.output)/"configs"/(pr.name + ".toml");
+    const std::string text = runConfigText(c, pr, std::string());
+    if (!fs::exists(config) || readText(config) != text)
+    {
+        fs::create_directories(config.parent_path());
+        std::ofstream(config) << text;
+    }
+    return config.string();
+}
 
 
 std::vector<std::int64_t> Campaign::replicaSeeds() const
@@ -461,13 +491,9 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     int jobs = o.jobs > 0 ? o.jobs : c.jobs;
     if (jobs <= 0) jobs = std::max(1, int(cores)/c.threadsPerRun);
     const std::string exe = o.demCore.empty() ? "demCore" : o.demCore;
-    // the shared packing of each replica (packing.h5 for replica 0)
     auto packingOf = [&](std::size_t replica)
     {
-        if (!c.sharedPacking) return std::string();
-        const std::string name = replica == 0 ? std::string("packing.h5")
-            : "packing_r" + std::to_string(replica) + ".h5";
-        return (fs::path(c.output)/name).string();
+        return c.sharedPacking ? packingPath(c, replica) : std::string();
     };
 
     std::cout << "demCore calibrate: " << c.file << " -> " << c.output << "\n"
@@ -499,26 +525,16 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         skip[k] = same && fs::exists(fs::path(r.dir)/"done");
     }
 
+    if (!o.emitKind.empty()) return emitScripts(c, o);
+
     // each replica's packing is prepared once, before the runs: with every
     // core, from the base (with the replica's seed when it is not the
     // base's own: a generated configs/packing_r<k>.toml)
     auto prepCmd = [&](std::size_t replica)
     {
-        std::string config = c.base;
-        if (replica > 0 || c.seedOverridden)
-        {
-            CampaignRun pr;
-            pr.name = "packing_r" + std::to_string(replica);
-            pr.replica = replica;
-            pr.seed = c.seed + std::int64_t(replica);
-            config = (fs::path(c.output)/"configs"/(pr.name + ".toml"))
-                         .string();
-            const std::string text = runConfigText(c, pr, std::string());
-            if (!fs::exists(config) || readText(config) != text)
-                std::ofstream(config) << text;
-        }
-        return std::vector<std::string>{exe, "prepare", config, "-o",
-            packingOf(replica), "-t", std::to_string(cores)};
+        return std::vector<std::string>{exe, "prepare",
+            packingConfig(c, replica), "-o", packingOf(replica), "-t",
+            std::to_string(cores)};
     };
     auto runCmd = [&](std::size_t k)
     {

@@ -21,7 +21,8 @@
 //      writing CAMPAIGN_DIR/fit/ (granularCoefficients, fit.h5, CSV, PNG),
 //      and prints each run's Bo_g next to the paper's Eq. (Bol) value.
 // --dry-run writes the configurations and prints one command per step
-// (packing, each run, cg, fit), so a scheduler can spread them.
+// (packing, each run, cg, fit), so a scheduler can spread them; --emit
+// slurm DIR writes them as Slurm jobs instead (slurmScript.hpp).
 #pragma once
 
 #include "coarseGraining.hpp"
@@ -86,7 +87,18 @@ struct CalibrateOptions
     int jobs = 0;                //!< overrides the campaign's when > 0
     std::string demCore;         //!< the engine's executable
     bool noPlots = false;
+    std::string emitKind;        //!< --emit KIND DIR: write job scripts
+    std::string emitDir;         //!<   instead of running (slurmScript.hpp)
 };
+
+//- The shared packing of a replica: CAMPAIGN/packing.h5 for replica 0,
+//  CAMPAIGN/packing_r<k>.h5 for replica k
+std::string packingPath(const Campaign& c, std::size_t replica);
+
+//- The configuration that prepares it: the base for replica 0 at the
+//  base's seed, else CAMPAIGN/configs/packing_r<k>.toml (the base with
+//  run.seed = seed + k), written when missing or changed
+std::string packingConfig(const Campaign& c, std::size_t replica);
 
 //- The whole campaign; returns 0 when every stage succeeded
 int calibrate(const Campaign& c, const CalibrateOptions& o);
