@@ -1,8 +1,10 @@
 #include "cgOutput.hpp"
 #include "hdf5File.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <stdexcept>
 
 #ifndef DEMCORE_CALIBRATION_VERSION
@@ -49,6 +51,19 @@ const ScalarField scalarFields[] =
     {"derived", "Bo", &CgResult::Bo},
     {"derived", "etaStar", &CgResult::etaStar},
 };
+
+// The shear-plane stress (added after layout version 1's first files: a
+// file without it is read with it computed from /fields/stress)
+const ScalarField shearPlaneFields[] =
+{
+    {"derived", "tauShearPlanes", &CgResult::tauShearPlanes},
+    {"derived", "muShearPlanes", &CgResult::muShearPlanes},
+};
+
+std::string datasetName(const ScalarField& s)
+{
+    return std::string("/") + s.group + "/" + s.name;
+}
 
 struct FlagField
 {
@@ -149,14 +164,19 @@ void writeCgH5(const CgResult& res, const std::string& path)
     {
         f.writeAttribute("/analysis", a.name, res.settings.*(a.member));
     }
+    f.writeAttribute("/analysis", "shearStress",
+                     shearStressName(res.settings.shearStress));
 
     const hsize_t nz = res.nz, nr = res.nr;
     f.writeDouble("/grid/r", res.r, {nr});
     f.writeDouble("/grid/z", res.z, {nz});
     for (const ScalarField& s : scalarFields)
     {
-        f.writeDouble(std::string("/") + s.group + "/" + s.name,
-                      res.*(s.member), {nz, nr});
+        f.writeDouble(datasetName(s), res.*(s.member), {nz, nr});
+    }
+    for (const ScalarField& s : shearPlaneFields)
+    {
+        f.writeDouble(datasetName(s), res.*(s.member), {nz, nr});
     }
     std::vector<double> u(3*res.velocity.size());
     for (std::size_t i = 0; i < res.velocity.size(); ++i)
@@ -219,6 +239,10 @@ void writeCgCsv(const CgResult& res, const std::string& path)
     {
         os << "," << fl.name;
     }
+    for (const ScalarField& s : shearPlaneFields)
+    {
+        os << "," << s.name;
+    }
     os << "\n" << std::setprecision(10);
     for (std::size_t iz = 0; iz < res.nz; ++iz)
     {
@@ -244,6 +268,10 @@ void writeCgCsv(const CgResult& res, const std::string& path)
             for (const FlagField& fl : flagFields)
             {
                 os << "," << int((res.*(fl.member))[ci]);
+            }
+            for (const ScalarField& s : shearPlaneFields)
+            {
+                os << "," << (res.*(s.member))[ci];
             }
             os << "\n";
         }
@@ -287,6 +315,14 @@ CgResult readCgH5(const std::string& path)
     {
         res.settings.*(a.member) = f.readAttributeDouble("/analysis", a.name);
     }
+    // a file written before the setting existed used sqrt(s:s/2)
+    res.settings.shearStress = f.hasAttribute("/analysis", "shearStress")
+        ? shearStressFromName
+          (
+              f.readAttributeString("/analysis", "shearStress"),
+              "file '" + path + "': /analysis attribute shearStress"
+          )
+        : ShearStress::deviatoric;
     res.r = f.readDouble("/grid/r").values;
     res.z = f.readDouble("/grid/z").values;
     res.nr = res.r.size();
@@ -306,9 +342,20 @@ CgResult readCgH5(const std::string& path)
     };
     for (const ScalarField& s : scalarFields)
     {
-        const std::string name = std::string("/") + s.group + "/" + s.name;
+        const std::string name = datasetName(s);
         res.*(s.member) = f.readDouble(name).values;
         check((res.*(s.member)).size(), name);
+    }
+    bool shearPlanesStored = true;
+    for (const ScalarField& s : shearPlaneFields)
+    {
+        const std::string name = datasetName(s);
+        shearPlanesStored = shearPlanesStored && f.exists(name);
+        if (shearPlanesStored)
+        {
+            res.*(s.member) = f.readDouble(name).values;
+            check((res.*(s.member)).size(), name);
+        }
     }
     const std::vector<double> u = f.readDouble("/fields/velocity").values;
     check(u.size()/3, "/fields/velocity");
@@ -340,6 +387,23 @@ CgResult readCgH5(const std::string& path)
         const std::string name = std::string("/derived/") + fl.name;
         res.*(fl.member) = f.readInt8(name).values;
         check((res.*(fl.member)).size(), name);
+    }
+    if (!shearPlanesStored)
+    {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        res.tauShearPlanes.assign(cells, nan);
+        res.muShearPlanes.assign(cells, nan);
+        for (std::size_t i = 0; i < cells; ++i)
+        {
+            if (std::isfinite(res.tau[i]))
+            {
+                res.tauShearPlanes[i] = shearPlaneStress(res.stress[i]);
+                if (res.p[i] > 0)
+                {
+                    res.muShearPlanes[i] = res.tauShearPlanes[i]/res.p[i];
+                }
+            }
+        }
     }
     res.gammaDotMax = f.readDouble("/derived/gammaDotMax").values;
     res.nIncluded = res.nCentre = res.nCritical = 0;

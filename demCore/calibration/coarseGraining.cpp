@@ -224,6 +224,46 @@ std::string validate(const CgSettings& s)
 }
 
 
+ShearStress shearStressFromName(const std::string& name, const std::string& what)
+{
+    if (name == "deviatoric")
+    {
+        return ShearStress::deviatoric;
+    }
+    if (name == "shearPlanes")
+    {
+        return ShearStress::shearPlanes;
+    }
+    throw std::invalid_argument
+    (
+        what + " = '" + name + "' is not known: allowed deviatoric, "
+        "shearPlanes"
+    );
+}
+
+
+std::string shearStressName(ShearStress s)
+{
+    return s == ShearStress::deviatoric ? "deviatoric" : "shearPlanes";
+}
+
+
+double deviatoricShearStress(const Eigen::Matrix3d& sigma)
+{
+    const Eigen::Matrix3d sym = 0.5*(sigma + sigma.transpose());
+    const Eigen::Matrix3d dev =
+        sym - (sym.trace()/3)*Eigen::Matrix3d::Identity();
+    return std::sqrt(0.5*(dev.array()*dev.array()).sum());
+}
+
+
+double shearPlaneStress(const Eigen::Matrix3d& sigma)
+{
+    return std::hypot(0.5*(sigma(0, 1) + sigma(1, 0)),
+                      0.5*(sigma(2, 1) + sigma(1, 2)));
+}
+
+
 CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
 {
     const std::string msg = validate(settings);
@@ -563,7 +603,8 @@ void deriveRheology(CgResult& res)
     const rh::MaterialProperties& mat = res.material;
 
     for (auto* v : {&res.gammaDot, &res.p, &res.tau, &res.mu, &res.I,
-                    &res.pStar, &res.pgStar, &res.Bo, &res.etaStar})
+                    &res.pStar, &res.pgStar, &res.Bo, &res.etaStar,
+                    &res.tauShearPlanes, &res.muShearPlanes})
     {
         v->assign(cells, nan);
     }
@@ -591,17 +632,21 @@ void deriveRheology(CgResult& res)
             {
                 continue;
             }
-            const Eigen::Matrix3d dev = sig - p*Eigen::Matrix3d::Identity();
-            const double tau = std::sqrt(0.5*(dev.array()*dev.array()).sum());
+            const double tau = deviatoricShearStress(sig);
+            const double tauSp = shearPlaneStress(sig);
+            const double tauMu =
+                s.shearStress == ShearStress::shearPlanes ? tauSp : tau;
             const double gd = 0.5*r*std::hypot(res.dOmegaDr[ci],
                                                res.dOmegaDz[ci]);
             const rh::ShearRate rate = rh::ShearRate::fromPaperDefinition(gd);
             res.gammaDot[ci] = gd;
             res.p[ci] = p;
             res.tau[ci] = tau;
+            res.tauShearPlanes[ci] = tauSp;
             if (p > 0)
             {
-                res.mu[ci] = tau/p;
+                res.mu[ci] = tauMu/p;
+                res.muShearPlanes[ci] = tauSp/p;
                 res.I[ci] = rh::inertialNumber(rate, p, mat);
                 res.pStar[ci] = rh::pressureStiffness(p, mat);
                 res.pgStar[ci] = rh::pressureGravity(p, mat);
@@ -610,7 +655,7 @@ void deriveRheology(CgResult& res)
                 {
                     res.etaStar[ci] = rh::dimensionlessViscosity
                     (
-                        rh::apparentViscosity(tau, rate), mat
+                        rh::apparentViscosity(tauMu, rate), mat
                     );
                 }
             }
@@ -651,6 +696,75 @@ void deriveRheology(CgResult& res)
             }
         }
     }
+}
+
+
+ShearStressComparison compareShearStresses(const CgResult& res)
+{
+    ShearStressComparison out;
+    struct Acc
+    {
+        std::size_t n = 0;
+        double d = 0, dd = 0, dev = 0, sp = 0;
+    } centre, outside;
+    const std::size_t cells = res.nr*res.nz;
+    for (std::size_t ci = 0; ci < cells; ++ci)
+    {
+        if (!res.included[ci] || !(res.p[ci] > 0))
+        {
+            continue;
+        }
+        const double muDev = res.tau[ci]/res.p[ci];
+        const double muSp = res.muShearPlanes[ci];
+        Acc& a = res.bandCentre[ci] ? centre : outside;
+        ++a.n;
+        a.d += muDev - muSp;
+        a.dd += (muDev - muSp)*(muDev - muSp);
+        a.dev += muDev;
+        a.sp += muSp;
+    }
+    auto finish = [](const Acc& a)
+    {
+        MuDifference m;
+        m.n = a.n;
+        if (a.n > 0)
+        {
+            const double n = double(a.n);
+            m.mean = a.d/n;
+            m.spread = std::sqrt(std::max(0.0, a.dd/n - m.mean*m.mean));
+            m.meanDeviatoric = a.dev/n;
+            m.meanShearPlanes = a.sp/n;
+        }
+        return m;
+    };
+    out.centre = finish(centre);
+    out.outside = finish(outside);
+    return out;
+}
+
+
+std::string describeShearStresses(const CgResult& res)
+{
+    const ShearStressComparison c = compareShearStresses(res);
+    std::ostringstream os;
+    os.precision(3);
+    os << "mu uses the " << shearStressName(res.settings.shearStress)
+       << " shear stress; mu(deviatoric) - mu(shear planes):";
+    auto part = [&os](const char* name, const MuDifference& m)
+    {
+        os << " " << name << " ";
+        if (m.n == 0)
+        {
+            os << "no cells";
+            return;
+        }
+        os << m.mean << " +- " << m.spread << " (mean " << m.meanDeviatoric
+           << " vs " << m.meanShearPlanes << ", " << m.n << " cells)";
+    };
+    part("band centre", c.centre);
+    os << ";";
+    part("outside it", c.outside);
+    return os.str();
 }
 
 } // namespace calibration

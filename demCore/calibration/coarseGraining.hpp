@@ -57,6 +57,37 @@ namespace calibration
 
 constexpr double notSet = std::numeric_limits<double>::quiet_NaN();
 
+//- Which shear stress the friction mu = tau/p (and eta* = eta(tau)) uses:
+//    deviatoric   tau = sqrt(s:s/2), s the deviator of sym(sigma)
+//    shearPlanes  tau_sp = sqrt(sigma_rphi^2 + sigma_zphi^2) of sym(sigma),
+//                 basis (e_r, e_phi, e_z): the stress on the flow's own shear
+//                 planes (the largest phi-traction on a plane containing
+//                 e_phi), conjugate to the paper's gammaDot of Eq. (s_r)
+//  For u = u_phi(r, z) e_phi the strain rate has only rphi and zphi
+//  components, so a continuum with sigma_dev = 2 eta D has tau = tau_sp;
+//  the DEM's normal-stress differences (and sigma_rz) add to tau only.
+enum class ShearStress
+{
+    deviatoric,
+    shearPlanes
+};
+
+//- "deviatoric" or "shearPlanes"; otherwise std::invalid_argument
+//  "<what> = '<name>' is not known: allowed deviatoric, shearPlanes", what
+//  naming the option or key the value came from
+ShearStress shearStressFromName
+(
+    const std::string& name,
+    const std::string& what = "shearStress"
+);
+std::string shearStressName(ShearStress s);
+
+//- sqrt(s:s/2), s the deviator of sym(sigma)
+double deviatoricShearStress(const Eigen::Matrix3d& sigma);
+
+//- sqrt(sym_rphi^2 + sym_zphi^2), sym = (sigma + sigma^T)/2, basis (r, phi, z)
+double shearPlaneStress(const Eigen::Matrix3d& sigma);
+
 struct CgSettings
 {
     std::size_t nr = 47;
@@ -98,6 +129,9 @@ struct CgSettings
     double criticalFraction = 0.1;   //!< critical state: > 0.1 max(z)
     double bedSolidFraction = 0.25;  //!< cells counted in p_mean of Bo_g
     double emptySolidFraction = 0.01;//!< below: no derived values
+
+    //- The shear stress of mu and eta* (see ShearStress)
+    ShearStress shearStress = ShearStress::deviatoric;
 };
 
 //- Check the settings; "" or a message naming the setting, value, range
@@ -140,6 +174,10 @@ struct CgResult
     double pMean = 0;
     double globalBondNumber = 0;         //!< Bo_g, Eq. (Bo_g)
     std::size_t nCentre = 0, nCritical = 0, nIncluded = 0;
+
+    // the stress on the shear planes (NaN where undefined); tau above stays
+    // sqrt(s:s/2), mu and etaStar follow settings.shearStress
+    std::vector<double> tauShearPlanes, muShearPlanes;
 };
 
 //- Coarse-grain the snapshots of one file; throws with the file name
@@ -148,6 +186,27 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings);
 //- Derived quantities and band flags from the fields (called by
 //  coarseGrain(); public for tests and for re-deriving with new settings)
 void deriveRheology(CgResult& res);
+
+//- mu(deviatoric) - mu(shear planes) over a set of cells
+struct MuDifference
+{
+    std::size_t n = 0;
+    double mean = 0;     //!< mean of tau/p - tau_sp/p
+    double spread = 0;   //!< its standard deviation over the cells
+    double meanDeviatoric = 0, meanShearPlanes = 0;   //!< the two mu's means
+};
+
+struct ShearStressComparison
+{
+    MuDifference centre;    //!< band-centre cells
+    MuDifference outside;   //!< included cells outside the band centre
+};
+
+//- The two definitions of mu compared over the included cells
+ShearStressComparison compareShearStresses(const CgResult& res);
+
+//- One line: the comparison, and which one mu uses
+std::string describeShearStresses(const CgResult& res);
 
 } // namespace calibration
 } // namespace demcore
