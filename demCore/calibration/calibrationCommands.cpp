@@ -95,6 +95,7 @@ struct CgOptions
     double thetaDeg = notSet;
     std::string output;
     bool noCsv = false;
+    std::string shearStress = shearStressName(CgSettings().shearStress);
 };
 
 void addCg(CLI::App& app)
@@ -148,6 +149,11 @@ void addCg(CLI::App& app)
     cg->add_option("--critical-fraction", o->s.criticalFraction,
                    "critical state: gammaDot > f gammaDot_max(z)")
         ->default_val(0.1);
+    cg->add_option("--shear-stress", o->shearStress,
+                   "tau of mu = tau/p and eta*: shearPlanes "
+                   "(sqrt(sigma_rphi^2 + sigma_zphi^2)) or deviatoric "
+                   "(sqrt(s:s/2))")
+        ->default_val(o->shearStress);
     cg->add_option("-o,--output", o->output,
                    "output cg.h5 (one run only; default RUN/cg.h5)");
     cg->add_flag("--no-csv", o->noCsv, "do not write the CSV table");
@@ -158,6 +164,8 @@ void addCg(CLI::App& app)
         {
             CgSettings s = o->s;
             s.kernel = kernelTypeFromName(o->kernel);
+            s.shearStress =
+                shearStressFromName(o->shearStress, "--shear-stress");
             if (o->rRange.size() == 2)
             {
                 s.rLo = o->rRange[0];
@@ -207,6 +215,8 @@ void addCg(CLI::App& app)
                           << res.nCritical << " critical-state cells, p_mean = "
                           << res.pMean << " Pa, Bo_g = "
                           << res.globalBondNumber << " -> " << out.string()
+                          << "\n";
+                std::cout << "demCore cg: " << describeShearStresses(res)
                           << "\n";
             }
         });

@@ -263,7 +263,8 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
     {
         const toml::value& g = t.at("cg");
         checkKeys(path, g, "cg", {"tStart", "tEnd", "stride", "nr", "nz",
-            "kernel", "width", "cutoff", "excludeR", "excludeZ"});
+            "kernel", "width", "cutoff", "excludeR", "excludeZ",
+            "shearStress"});
         CgSettings& s = c.cg;
         if (g.contains("tStart")) s.tStart = number(g.at("tStart"), path, "tStart");
         if (g.contains("tEnd")) s.tEnd = number(g.at("tEnd"), path, "tEnd");
@@ -288,6 +289,26 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
         };
         range("excludeR", s.excludeRBelow, s.excludeRAbove);
         range("excludeZ", s.excludeZBelow, s.excludeZAbove);
+        if (g.contains("shearStress"))
+        {
+            const toml::value& v = g.at("shearStress");
+            if (!v.is_string())
+            {
+                std::ostringstream os;
+                os << "[cg] key 'shearStress' = " << v << " is not a string: "
+                      "allowed deviatoric, shearPlanes";
+                bad(path, os.str());
+            }
+            try
+            {
+                s.shearStress = shearStressFromName(v.as_string().str,
+                                                    "[cg] key 'shearStress'");
+            }
+            catch (const std::invalid_argument& e)
+            {
+                bad(path, e.what());
+            }
+        }
         const std::string m = validate(s);
         if (!m.empty()) bad(path, "[cg]: " + m);
     }
