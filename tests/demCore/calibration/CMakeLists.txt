@@ -27,6 +27,7 @@ endfunction()
 calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
 calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)
 calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)
+calibration_add_test(testShearStress SOURCES testShearStress.cpp)
 
 # The smoke campaign needs the engine's program (inside demCore's build)
 if(TARGET demCore)
