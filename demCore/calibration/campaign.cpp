@@ -516,7 +516,8 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         writeCgCsv(res, (fs::path(r.dir)/"cg.csv").string());
         std::cout << "  cg " << r.name << ": " << res.nSnapshots
                   << " snapshots, " << res.nCentre << " centre / "
-                  << res.nCritical << " critical cells\n" << std::flush;
+                  << res.nCritical << " critical cells\n    "
+                  << describeShearStresses(res) << "\n" << std::flush;
         cgs.push_back(std::move(res));
     }
 
