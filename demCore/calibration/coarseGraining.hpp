@@ -130,8 +130,23 @@ struct CgSettings
     double bedSolidFraction = 0.25;  //!< cells counted in p_mean of Bo_g
     double emptySolidFraction = 0.01;//!< below: no derived values
 
-    //- The shear stress of mu and eta* (see ShearStress)
-    ShearStress shearStress = ShearStress::deviatoric;
+    //- The shear stress of mu and eta* (see ShearStress).
+    //  CHOICE: shearPlanes (physics.md Sec. 2 writes sqrt(s:s/2)). The fit's
+    //  mu goes to the OpenFOAM model, nu = mu p/(rho strainRate): there the
+    //  stress 2 rho nu D lies on the shear planes of this flow, magnitude
+    //  mu p, and only sigma_rphi, sigma_zphi carry the torque through the
+    //  cell. With tau_sp the continuum carries the DEM's shear-plane stress
+    //  at the DEM's rate; with sqrt(s:s/2) it would carry the DEM's normal-
+    //  stress differences and sigma_rz as extra shear, which no scalar
+    //  viscosity can put where the DEM has them. The paper (Sec. 2.3) defines
+    //  mu = tau/p, "the ratio of shear to normal stress", and eta =
+    //  tau/gammaDot with gammaDot of the rphi and zphi rates only (Eq. (s_r));
+    //  it writes no tensor formula for tau (it cites Singh et al. 2015). And
+    //  sqrt(s:s/2) adds the noise of six more components in quadrature: on
+    //  the quick cell (dry) its excess at the band centre fell from 0.0077
+    //  to 0.0038 when the window grew from 35 to 100 snapshots (demCore/
+    //  README.md). "deviatoric" stays available (--shear-stress, [cg]).
+    ShearStress shearStress = ShearStress::shearPlanes;
 };
 
 //- Check the settings; "" or a message naming the setting, value, range

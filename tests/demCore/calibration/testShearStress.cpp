@@ -113,7 +113,7 @@ TEST(ShearStress, HandComputedStressOnTheShearPlanes)
 
 TEST(ShearStress, TheSettingSwitchesWhichTauMuAndEtaStarUse)
 {
-    EXPECT_EQ(CgSettings().shearStress, ShearStress::deviatoric);
+    EXPECT_EQ(CgSettings().shearStress, ShearStress::shearPlanes);
 
     const CgResult sp = twoCells(ShearStress::shearPlanes);
     EXPECT_DOUBLE_EQ(sp.mu[0], 0.05);
