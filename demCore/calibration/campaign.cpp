@@ -340,7 +340,7 @@ Campaign loadCampaign
         const toml::value& g = t.at("cg");
         checkKeys(path, g, "cg", {"tStart", "tEnd", "stride", "nr", "nz",
             "kernel", "width", "cutoff", "excludeR", "excludeZ",
-            "maxTimeSlices"});
+            "maxTimeSlices", "shearStress"});
         CgSettings& s = c.cg;
         if (g.contains("tStart")) s.tStart = number(g.at("tStart"), path, "tStart");
         if (g.contains("tEnd")) s.tEnd = number(g.at("tEnd"), path, "tEnd");
@@ -373,6 +373,26 @@ Campaign loadCampaign
         };
         range("excludeR", s.excludeRBelow, s.excludeRAbove);
         range("excludeZ", s.excludeZBelow, s.excludeZAbove);
+        if (g.contains("shearStress"))
+        {
+            const toml::value& v = g.at("shearStress");
+            if (!v.is_string())
+            {
+                std::ostringstream os;
+                os << "[cg] key 'shearStress' = " << v << " is not a string: "
+                      "allowed deviatoric, shearPlanes";
+                bad(path, os.str());
+            }
+            try
+            {
+                s.shearStress = shearStressFromName(v.as_string().str,
+                                                    "[cg] key 'shearStress'");
+            }
+            catch (const std::invalid_argument& e)
+            {
+                bad(path, e.what());
+            }
+        }
         const std::string m = validate(s);
         if (!m.empty()) bad(path, "[cg]: " + m);
     }
@@ -649,7 +669,8 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
                   << " snapshots, " << res.nCentre << " centre / "
                   << res.nCritical << " critical cells; decorrelation time "
                   << d.seconds() << " s (" << d.tauSlices() << " of "
-                  << res.slices.nSlices << " slices)\n" << std::flush;
+                  << res.slices.nSlices << " slices)\n    "
+                  << describeShearStresses(res) << "\n" << std::flush;
         cgs.push_back(std::move(res));
     }
 

@@ -58,6 +58,37 @@ namespace calibration
 
 constexpr double notSet = std::numeric_limits<double>::quiet_NaN();
 
+//- Which shear stress the friction mu = tau/p (and eta* = eta(tau)) uses:
+//    deviatoric   tau = sqrt(s:s/2), s the deviator of sym(sigma)
+//    shearPlanes  tau_sp = sqrt(sigma_rphi^2 + sigma_zphi^2) of sym(sigma),
+//                 basis (e_r, e_phi, e_z): the stress on the flow's own shear
+//                 planes (the largest phi-traction on a plane containing
+//                 e_phi), conjugate to the paper's gammaDot of Eq. (s_r)
+//  For u = u_phi(r, z) e_phi the strain rate has only rphi and zphi
+//  components, so a continuum with sigma_dev = 2 eta D has tau = tau_sp;
+//  the DEM's normal-stress differences (and sigma_rz) add to tau only.
+enum class ShearStress
+{
+    deviatoric,
+    shearPlanes
+};
+
+//- "deviatoric" or "shearPlanes"; otherwise std::invalid_argument
+//  "<what> = '<name>' is not known: allowed deviatoric, shearPlanes", what
+//  naming the option or key the value came from
+ShearStress shearStressFromName
+(
+    const std::string& name,
+    const std::string& what = "shearStress"
+);
+std::string shearStressName(ShearStress s);
+
+//- sqrt(s:s/2), s the deviator of sym(sigma)
+double deviatoricShearStress(const Eigen::Matrix3d& sigma);
+
+//- sqrt(sym_rphi^2 + sym_zphi^2), sym = (sigma + sigma^T)/2, basis (r, phi, z)
+double shearPlaneStress(const Eigen::Matrix3d& sigma);
+
 struct CgSettings
 {
     std::size_t nr = 47;
@@ -100,6 +131,23 @@ struct CgSettings
     double bedSolidFraction = 0.25;  //!< cells counted in p_mean of Bo_g
     double emptySolidFraction = 0.01;//!< below: no derived values
 
+    //- The shear stress of mu and eta* (see ShearStress).
+    //  CHOICE: shearPlanes (physics.md Sec. 2 writes sqrt(s:s/2)). The fit's
+    //  mu goes to the OpenFOAM model, nu = mu p/(rho strainRate): there the
+    //  stress 2 rho nu D lies on the shear planes of this flow, magnitude
+    //  mu p, and only sigma_rphi, sigma_zphi carry the torque through the
+    //  cell. With tau_sp the continuum carries the DEM's shear-plane stress
+    //  at the DEM's rate; with sqrt(s:s/2) it would carry the DEM's normal-
+    //  stress differences and sigma_rz as extra shear, which no scalar
+    //  viscosity can put where the DEM has them. The paper (Sec. 2.3) defines
+    //  mu = tau/p, "the ratio of shear to normal stress", and eta =
+    //  tau/gammaDot with gammaDot of the rphi and zphi rates only (Eq. (s_r));
+    //  it writes no tensor formula for tau (it cites Singh et al. 2015). And
+    //  sqrt(s:s/2) adds the noise of six more components in quadrature: on
+    //  the quick cell (dry) its excess at the band centre fell from 0.0077
+    //  to 0.0038 when the window grew from 35 to 100 snapshots (demCore/
+    //  README.md). "deviatoric" stays available (--shear-stress, [cg]).
+    ShearStress shearStress = ShearStress::shearPlanes;
     //- Time slices kept for resampling (block bootstrap, decorrelation
     //  time): the window's snapshots in at most this many contiguous groups
     //  of nearly equal size; 0: none kept
@@ -182,6 +230,9 @@ struct CgResult
 
     //- Per-slice sums (empty: none kept, or an older cg.h5)
     CgTimeSlices slices;
+    // the stress on the shear planes (NaN where undefined); tau above stays
+    // sqrt(s:s/2), mu and etaStar follow settings.shearStress
+    std::vector<double> tauShearPlanes, muShearPlanes;
 };
 
 //- Coarse-grain the snapshots of one file; throws with the file name
@@ -208,6 +259,26 @@ CgResult resampleInTime
 //  M >= 5 tau(M), at most nSlices/2). Zero cells or fewer than 4 slices:
 //  all zero
 CgDecorrelation decorrelationTime(const CgResult& res);
+//- mu(deviatoric) - mu(shear planes) over a set of cells
+struct MuDifference
+{
+    std::size_t n = 0;
+    double mean = 0;     //!< mean of tau/p - tau_sp/p
+    double spread = 0;   //!< its standard deviation over the cells
+    double meanDeviatoric = 0, meanShearPlanes = 0;   //!< the two mu's means
+};
+
+struct ShearStressComparison
+{
+    MuDifference centre;    //!< band-centre cells
+    MuDifference outside;   //!< included cells outside the band centre
+};
+
+//- The two definitions of mu compared over the included cells
+ShearStressComparison compareShearStresses(const CgResult& res);
+
+//- One line: the comparison, and which one mu uses
+std::string describeShearStresses(const CgResult& res);
 
 } // namespace calibration
 } // namespace demcore

@@ -29,6 +29,7 @@ calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)
 calibration_add_test(testTimeSeries SOURCES testTimeSeries.cpp)
 calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)
 calibration_add_test(testSlurmScript SOURCES testSlurmScript.cpp)
+calibration_add_test(testShearStress SOURCES testShearStress.cpp)
 
 # The smoke campaign needs the engine's program (inside demCore's build)
 if(TARGET demCore)
