@@ -190,5 +190,45 @@ LmResult levenbergMarquardt
     return res;
 }
 
+
+std::string undeterminedParameters
+(
+    const LmResult& f,
+    const LmProblem& pb,
+    const std::vector<std::string>& names,
+    double maxRelativeError
+)
+{
+    if (!f.covarianceOk)
+    {
+        return "undetermined (singular covariance)";
+    }
+    auto str = [](double v)
+    {
+        std::ostringstream os;
+        os.precision(4);
+        os << v;
+        return os.str();
+    };
+    for (Eigen::Index k = 0; k < f.params.size(); ++k)
+    {
+        const double v = f.params(k), se = f.standardErrors(k);
+        const std::string& name = names.at(static_cast<std::size_t>(k));
+        if (!(se <= maxRelativeError*std::abs(v)))
+        {
+            return name + " = " + str(v) + " +- " + str(se)
+                 + " (relative error above " + str(maxRelativeError) + ")";
+        }
+        if ((pb.lower.size() == f.params.size()
+             && v <= pb.lower(k)*(1 + 1e-9) + 1e-300)
+         || (pb.upper.size() == f.params.size()
+             && v >= pb.upper(k)*(1 - 1e-9)))
+        {
+            return name + " at its search bound " + str(v);
+        }
+    }
+    return std::string();
+}
+
 } // namespace calibration
 } // namespace demcore

@@ -14,6 +14,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace demcore
 {
@@ -57,6 +58,18 @@ LmResult levenbergMarquardt
     const LmProblem& problem,
     const Eigen::VectorXd& start,
     const LmOptions& options = LmOptions()
+);
+
+//- Why a fit does not determine its parameters, empty when it does: a
+//  singular covariance, a standard error above maxRelativeError times its
+//  value ("NAME = V +- SE (relative error above X)"), or a value at its
+//  search bound ("NAME at its search bound V"); names[k] names parameter k
+std::string undeterminedParameters
+(
+    const LmResult& fit,
+    const LmProblem& problem,
+    const std::vector<std::string>& names,
+    double maxRelativeError
 );
 
 } // namespace calibration

@@ -562,5 +562,24 @@ FitReport fitRheology
     return rep;
 }
 
+
+void runFitStage
+(
+    const FitStage& s,
+    const std::vector<FitPoint>& points,
+    const FitSettings& settings,
+    FitReport& report
+)
+{
+    runStage(Stage{s.name, s.formula, s.candidates, s.select, s.x, s.y,
+                   s.model}, points, settings, report);
+}
+
+
+void coefficientSearchBounds(Member m, double& lower, double& upper)
+{
+    boundsOf(m, lower, upper);
+}
+
 } // namespace calibration
 } // namespace demcore

@@ -35,6 +35,7 @@
 #include "rheologyCore.H"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,7 @@ struct FitSettings
     double maxRelativeError = 1.0;
     std::size_t minPointsPerParameter = 3;
     int nPasses = 3;                  //!< 1: the paper's single pass
+    std::string protocol = "sequential"; //!< or "paper" (paperProtocol.hpp)
 };
 
 struct StageResult
@@ -106,6 +108,26 @@ struct RunSummary
     ShearBandAnalysis band;
 };
 
+//- The paper protocol's f_q of one rotation rate (paperProtocol.hpp)
+struct RateCreepFit
+{
+    double rotationRate = 0;          //!< |Omega| [rev/s]
+    std::size_t nPoints = 0, nRuns = 0;
+    bool fitted = false;
+    double IStar = 0, seIStar = 0;
+    double alpha_1 = 0, seAlpha_1 = 0;   //!< shared by the rates
+};
+
+//- I* against Omega: I* = c Omega^s and the linear I* = b Omega
+struct RateScalingFit
+{
+    std::size_t nRates = 0;
+    bool powerFitted = false, linearFitted = false;
+    double c = 0, seC = 0, s = 0, seS = 0;   //!< Omega in rev/s
+    double b = 0, seB = 0;
+    std::string message;
+};
+
 struct FitReport
 {
     rh::Coefficients coefficients;
@@ -114,6 +136,9 @@ struct FitReport
     std::vector<RunSummary> runs;
     std::vector<FitPoint> points;
     std::vector<std::string> messages;
+    std::string protocol = "sequential";      //!< the protocol that fitted
+    std::vector<RateCreepFit> creepPerRate;   //!< paper protocol only
+    RateScalingFit IStarScaling;              //!< paper protocol only
 };
 
 //- The data points of the runs (included cells with finite mu, I, p > 0)
@@ -132,6 +157,40 @@ PowerLawFit fitPowerLaw
     const std::vector<FitPoint>& points,
     std::size_t run,
     double pStarLarge
+);
+
+//- One stage of a fit sequence (public so that another protocol,
+//  paperProtocol.cpp, runs its stages through the same machinery):
+//  candidates are the parameter sets to try, preferred first; y is the data
+//  value and model the model value of a point for coefficients c
+struct FitStage
+{
+    std::string name;
+    std::string formula;
+    std::vector<std::vector<double rh::Coefficients::*>> candidates;
+    std::function<bool(const FitPoint&)> select;
+    std::function<double(const FitPoint&)> x;
+    std::function<double(const rh::Coefficients&, const FitPoint&)> y;
+    std::function<double(const rh::Coefficients&, const FitPoint&)> model;
+};
+
+//- Run one stage on the points: fits the first candidate the data
+//  determine, updates report.coefficients and estimates, appends the
+//  stage's result (its data, what was fitted and why)
+void runFitStage
+(
+    const FitStage& stage,
+    const std::vector<FitPoint>& points,
+    const FitSettings& settings,
+    FitReport& report
+);
+
+//- The search bounds the stages use for a coefficient
+void coefficientSearchBounds
+(
+    double rh::Coefficients::* member,
+    double& lower,
+    double& upper
 );
 
 } // namespace calibration
