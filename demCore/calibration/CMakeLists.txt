@@ -35,6 +35,7 @@ add_library(demCoreCalibration STATIC
     cgOutput.cpp
     levenbergMarquardt.cpp
     rheologyFit.cpp
+    paperProtocol.cpp
     shearBandFit.cpp
     fitOutput.cpp
     coefficientDictionary.cpp
