@@ -5,6 +5,7 @@
 #include "coarseGraining.hpp"
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
+#include "paperProtocol.hpp"
 #include "rheologyFit.hpp"
 #include "shearBandFit.hpp"
 
@@ -253,11 +254,20 @@ void addFit(CLI::App& app)
     fit->add_option("--max-relative-error", o->s.maxRelativeError,
                     "accept a coefficient when its standard error is below "
                     "this x its value")->default_val(1.0);
+    fit->add_option("--protocol", o->s.protocol,
+                    "sequential (default: the iterated sequence) or paper "
+                    "(the paper's Sec. 4-5 steps, one I* per rotation rate)")
+        ->default_val("sequential");
 
     fit->callback([o]()
     {
         guarded("fit", [&]()
         {
+            const std::string bad = checkFitProtocol(o->s.protocol);
+            if (!bad.empty())
+            {
+                throw std::runtime_error("--protocol " + bad);
+            }
             std::vector<CgResult> runs;
             for (const std::string& in : o->inputs)
             {
@@ -266,7 +276,7 @@ void addFit(CLI::App& app)
                     in, "cg.h5", " (run demCore cg first)"
                 )));
             }
-            const FitReport rep = fitRheology(runs, o->s);
+            const FitReport rep = fitWithProtocol(runs, o->s);
             fs::create_directories(o->outDir);
             const fs::path dir(o->outDir);
             writeCoefficientDictionary(rep, (dir/o->dictionary).string());

@@ -2,6 +2,7 @@
 #include "cgOutput.hpp"
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
+#include "paperProtocol.hpp"
 
 #include <toml.hpp>
 
@@ -295,7 +296,7 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
     {
         const toml::value& f = t.at("fit");
         checkKeys(path, f, "fit", {"passes", "pgStarBulk", "pStarCreepMin",
-            "pStarLarge", "softnessSpan", "maxRelativeError"});
+            "pStarLarge", "softnessSpan", "maxRelativeError", "protocol"});
         FitSettings& s = c.fit;
         if (f.contains("passes"))
             s.nPasses = static_cast<int>(f.at("passes").as_integer());
@@ -310,6 +311,14 @@ Campaign loadCampaign(const std::string& path, const std::string& outputOverride
         if (f.contains("maxRelativeError"))
             s.maxRelativeError = number(f.at("maxRelativeError"), path,
                                         "maxRelativeError");
+        if (f.contains("protocol"))
+        {
+            if (!f.at("protocol").is_string())
+                bad(path, "[fit] protocol must be a string");
+            s.protocol = f.at("protocol").as_string().str;
+            const std::string m = checkFitProtocol(s.protocol);
+            if (!m.empty()) bad(path, "[fit] protocol = " + m);
+        }
     }
     if (!t.contains("runs") || !t.at("runs").is_array()
      || t.at("runs").as_array().empty())
@@ -500,7 +509,7 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     }
 
     // 4. fit, outputs
-    const FitReport rep = fitRheology(cgs, c.fit);
+    const FitReport rep = fitWithProtocol(cgs, c.fit);
     fs::create_directories(fitDir);
     writeCoefficientDictionary(rep, (fitDir/"granularCoefficients").string());
     writeFitH5(rep, cgs, (fitDir/"fit.h5").string());

@@ -1,5 +1,6 @@
 #include "coefficientDictionary.hpp"
 #include "cgOutput.hpp"
+#include "paperProtocol.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -77,7 +78,9 @@ std::string coefficientDictionary
         << "// Each line: value; // +- standard error, points used, stage "
            "(or 'fixed': not\n"
         << "// determined by the data, kept at its start value); the "
-           "paper's appendix value.\n\n";
+           "paper's appendix value.\n"
+        << "// Fit protocol " << oneLine(protocolDescription(rep.protocol))
+        << "\n\n";
 
     os << std::setprecision(9);
     for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
@@ -107,6 +110,24 @@ std::string coefficientDictionary
     {
         os << "//   " << s.name << " [" << s.formula << "]: "
            << oneLine(s.message) << "\n";
+    }
+    if (!rep.creepPerRate.empty())
+    {
+        os << "// I* per rotation rate (f_q, alpha_1 shared):\n"
+           << std::setprecision(4);
+        for (const RateCreepFit& r : rep.creepPerRate)
+        {
+            os << "//   Omega " << r.rotationRate << " rev/s: I* " << r.IStar
+               << " +- " << r.seIStar << ", " << r.nPoints << " points\n";
+        }
+        const RateScalingFit& sc = rep.IStarScaling;
+        if (sc.powerFitted)
+            os << "//   I* = c Omega^s: c " << sc.c << " +- " << sc.seC
+               << ", s " << sc.s << " +- " << sc.seS << "\n";
+        if (sc.linearFitted)
+            os << "//   I* = b Omega: b " << sc.b << " +- " << sc.seB
+               << " s/rev\n";
+        os << std::setprecision(9);
     }
     if (!rep.messages.empty())
     {

@@ -1,6 +1,7 @@
 #include "fitOutput.hpp"
 #include "cgOutput.hpp"
 #include "hdf5File.hpp"
+#include "paperProtocol.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -67,6 +68,8 @@ void writeFitH5
     f.writeAttribute("/", "layoutVersion", std::int64_t(1));
     f.writeAttribute("/", "creator", std::string("demCore fit"));
     f.writeAttribute("/", "creatorVersion", std::string(calibrationVersion()));
+    f.writeAttribute("/", "protocol", rep.protocol);
+    writeCreepPerRateH5(f, rep);
 
     // coefficients, in the order of the core's key table
     const rh::Coefficients paper;
@@ -243,6 +246,7 @@ void writeFitCsv(const FitReport& rep, const std::string& folder)
 {
     namespace fs = std::filesystem;
     const fs::path dir(folder);
+    writeCreepPerRateCsv(rep, folder);
     const rh::Coefficients paper;
     {
         std::ofstream os = openCsv(dir/"coefficients.csv");
@@ -368,6 +372,7 @@ void printFitSummary
         os << "    stage " << s.name << ": " << s.message << "\n";
     for (const std::string& m : rep.messages)
         os << "    note: " << m << "\n";
+    os << "    protocol: " << protocolDescription(rep.protocol) << "\n";
     os << "\n  run            sigma [N/m]   Bo_g      paper Bo_g   "
           "alpha-1 (power law)   W_top [m], beta of W(z)\n";
     for (std::size_t k = 0; k < rep.runs.size(); ++k)
@@ -392,6 +397,10 @@ void printFitSummary
         else
             os << "-";
         os << "\n";
+    }
+    if (rep.protocol == "paper")
+    {
+        printPaperProtocol(os, rep);
     }
     os.flags(flags);
     os.precision(prec);

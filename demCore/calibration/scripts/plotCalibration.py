@@ -52,6 +52,12 @@ def stagePlot(f, stage, curve, xlabel, ylabel, out, logx=True):
     ax.plot(cx, cy, "k-", label=g.attrs["fitted"] or "(kept)")
     if logx:
         ax.set_xscale("log")
+    # another protocol's stage divides by other factors: its formula says
+    protocol, formula = f.attrs.get("protocol", ""), g.attrs.get("formula", "")
+    protocol, formula = [v.decode() if isinstance(v, bytes) else str(v)
+                         for v in (protocol, formula)]
+    if protocol not in ("", "sequential") and " = " in formula:
+        ylabel = formula.split(" = ")[0]
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title("%s: %d points" % (stage, len(x)))
