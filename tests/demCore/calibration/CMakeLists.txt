@@ -26,6 +26,7 @@ endfunction()
 
 calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
 calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)
+calibration_add_test(testPaperProtocol SOURCES testPaperProtocol.cpp)
 calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)
 
 # The smoke campaign needs the engine's program (inside demCore's build)
