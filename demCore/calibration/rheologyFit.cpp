@@ -184,28 +184,10 @@ void runStage
             msg << "(" << names << "): " << e.what() << "; ";
             continue;
         }
-        std::string why;
-        if (!f.covarianceOk)
-        {
-            why = "undetermined (singular covariance)";
-        }
-        for (std::size_t k = 0; k < m && why.empty(); ++k)
-        {
-            const Eigen::Index e = static_cast<Eigen::Index>(k);
-            const double v = f.params(e), se = f.standardErrors(e);
-            if (!(se <= set.maxRelativeError*std::abs(v)))
-            {
-                why = std::string(keyOf(cand[k])) + " = " + str(v) + " +- "
-                    + str(se) + " (relative error above "
-                    + str(set.maxRelativeError) + ")";
-            }
-            else if (v <= pb.lower(e)*(1 + 1e-9) + 1e-300
-                  || v >= pb.upper(e)*(1 - 1e-9))
-            {
-                why = std::string(keyOf(cand[k])) + " at its search bound "
-                    + str(v);
-            }
-        }
+        std::vector<std::string> keys;
+        for (Member mm : cand) keys.push_back(keyOf(mm));
+        std::string why = undeterminedParameters(f, pb, keys,
+                                                 set.maxRelativeError);
         const rh::Coefficients c = coeffsOf(f.params);
         if (why.empty() && !rh::validate(c).empty())
         {
