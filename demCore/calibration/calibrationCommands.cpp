@@ -5,6 +5,7 @@
 #include "coarseGraining.hpp"
 #include "coefficientDictionary.hpp"
 #include "fitOutput.hpp"
+#include "paperProtocol.hpp"
 #include "rheologyFit.hpp"
 #include "shearBandFit.hpp"
 #include "slurmScript.hpp"
@@ -279,11 +280,20 @@ void addFit(CLI::App& app)
         ->default_val(20170413);
     fit->add_flag("--no-joint", [o](std::int64_t) { o->s.jointFit = false; },
                   "skip the joint refinement after the sequential stages");
+    fit->add_option("--protocol", o->s.protocol,
+                    "sequential (default: the iterated sequence) or paper "
+                    "(the paper's Sec. 4-5 steps, one I* per rotation rate)")
+        ->default_val("sequential");
 
     fit->callback([o]()
     {
         guarded("fit", [&]()
         {
+            const std::string bad = checkFitProtocol(o->s.protocol);
+            if (!bad.empty())
+            {
+                throw std::runtime_error("--protocol " + bad);
+            }
             std::vector<CgResult> runs;
             for (const std::string& in : o->inputs)
             {
@@ -292,7 +302,7 @@ void addFit(CLI::App& app)
                     in, "cg.h5", " (run demCore cg first)"
                 )));
             }
-            const FitReport rep = fitRheology(runs, o->s);
+            const FitReport rep = fitWithProtocol(runs, o->s);
             fs::create_directories(o->outDir);
             const fs::path dir(o->outDir);
             writeCoefficientDictionary(rep, (dir/o->dictionary).string());

@@ -4,6 +4,7 @@
 #include "fitOutput.hpp"
 #include "uncertainty.hpp"
 #include "slurmScript.hpp"
+#include "paperProtocol.hpp"
 
 #include <toml.hpp>
 
@@ -401,7 +402,7 @@ Campaign loadCampaign
         const toml::value& f = t.at("fit");
         checkKeys(path, f, "fit", {"passes", "pgStarBulk", "pStarCreepMin",
             "pStarLarge", "softnessSpan", "maxRelativeError", "resamples",
-            "jointFit", "bootstrapSeed"});
+            "jointFit", "bootstrapSeed", "protocol"});
         FitSettings& s = c.fit;
         if (f.contains("resamples"))
         {
@@ -440,6 +441,14 @@ Campaign loadCampaign
         if (f.contains("maxRelativeError"))
             s.maxRelativeError = number(f.at("maxRelativeError"), path,
                                         "maxRelativeError");
+        if (f.contains("protocol"))
+        {
+            if (!f.at("protocol").is_string())
+                bad(path, "[fit] protocol must be a string");
+            s.protocol = f.at("protocol").as_string().str;
+            const std::string m = checkFitProtocol(s.protocol);
+            if (!m.empty()) bad(path, "[fit] protocol = " + m);
+        }
     }
     if (!t.contains("runs") || !t.at("runs").is_array()
      || t.at("runs").as_array().empty())
@@ -675,7 +684,7 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
     }
 
     // 4. fit (all replicas pooled), the spread between replicas, outputs
-    FitReport rep = fitRheology(cgs, c.fit);
+    FitReport rep = fitWithProtocol(cgs, c.fit);
     for (std::int64_t sd : c.replicaSeeds()) rep.seeds.push_back(std::uint64_t(sd));
     rep.replicas = c.replicas;
     if (c.replicas > 1)
@@ -688,7 +697,7 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
             std::vector<CgResult> part;
             for (std::size_t q = 0; q < c.runs.size(); ++q)
                 if (c.runs[q].replica == k) part.push_back(cgs[q]);
-            each.push_back(fitRheology(part, alone));
+            each.push_back(fitWithProtocol(part, alone));
         }
         addReplicaSpread(rep, each);
         std::cout << "  replicas: the coefficients of each realization "

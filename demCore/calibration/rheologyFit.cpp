@@ -209,30 +209,13 @@ void runStage
             continue;
         }
         std::string why;
-        if (isForced)
+        if (!isForced)
         {
-            // accepted as it is: the spread over resamples is the error
-        }
-        else if (!f.covarianceOk)
-        {
-            why = "undetermined (singular covariance)";
-        }
-        for (std::size_t k = 0; k < m && why.empty() && !isForced; ++k)
-        {
-            const Eigen::Index e = static_cast<Eigen::Index>(k);
-            const double v = f.params(e), se = f.standardErrors(e);
-            if (!(se <= set.maxRelativeError*std::abs(v)))
-            {
-                why = std::string(keyOf(cand[k])) + " = " + shortNumber(v) + " +- "
-                    + shortNumber(se) + " (relative error above "
-                    + shortNumber(set.maxRelativeError) + ")";
-            }
-            else if (v <= pb.lower(e)*(1 + 1e-9) + 1e-300
-                  || v >= pb.upper(e)*(1 - 1e-9))
-            {
-                why = std::string(keyOf(cand[k])) + " at its search bound "
-                    + shortNumber(v);
-            }
+            // a forced choice (a bootstrap resample) is accepted as it is:
+            // the spread over resamples is the error
+            std::vector<std::string> keys;
+            for (Member mm : cand) keys.push_back(keyOf(mm));
+            why = undeterminedParameters(f, pb, keys, set.maxRelativeError);
         }
         const rh::Coefficients c = coeffsOf(f.params);
         if (why.empty() && !rh::validate(c).empty())
@@ -632,6 +615,25 @@ FitReport fitRheology
         rep.runs.push_back(rs);
     }
     return rep;
+}
+
+
+void runFitStage
+(
+    const FitStage& s,
+    const std::vector<FitPoint>& points,
+    const FitSettings& settings,
+    FitReport& report
+)
+{
+    runStage(Stage{s.name, s.formula, s.candidates, s.select, s.x, s.y,
+                   s.model}, points, settings, report);
+}
+
+
+void coefficientSearchBounds(Member m, double& lower, double& upper)
+{
+    boundsOf(m, lower, upper);
 }
 
 } // namespace calibration
