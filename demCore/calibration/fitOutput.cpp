@@ -212,6 +212,18 @@ void writeFitH5
         f.writeDouble(g + "/y", s.y, {s.y.size()});
         std::vector<double> run(s.run.begin(), s.run.end());
         f.writeDouble(g + "/run", run, {run.size()});
+        // the error bar of each point: y sigma_mu / mu (bootstrap sigma_mu
+        // of its cell; NaN where there is none)
+        std::vector<double> yErr(s.y.size(),
+                                 std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t q = 0; q < s.y.size() && q < s.cell.size(); ++q)
+        {
+            if (s.run[q] < rep.sigmaMu.size()
+             && s.cell[q] < rep.sigmaMu[s.run[q]].size() && s.mu[q] != 0)
+                yErr[q] = std::abs(s.y[q]/s.mu[q])
+                         *rep.sigmaMu[s.run[q]][s.cell[q]];
+        }
+        f.writeDouble(g + "/yError", yErr, {yErr.size()});
     }
     curve(f, "/curves/mu_I", logspace(1e-6, 1, 200),
           [&](double I) { return rh::inertialFriction(I, c); });
@@ -221,6 +233,16 @@ void writeFitH5
           [&](double x) { return rh::cohesionCorrection(x, c); });
     curve(f, "/curves/f_q", logspace(1e-7, 1, 200),
           [&](double x) { return rh::creepCorrection(x, c); });
+    // the paper's appendix curves, for comparison
+    const rh::Coefficients pc;
+    curve(f, "/paperCurves/mu_I", logspace(1e-6, 1, 200),
+          [&](double I) { return rh::inertialFriction(I, pc); });
+    curve(f, "/paperCurves/f_g", logspace(1e-2, 1e3, 200),
+          [&](double x) { return rh::smallPressureCorrection(x, pc); });
+    curve(f, "/paperCurves/f_c", logspace(1e-3, 1e2, 200),
+          [&](double x) { return rh::cohesionCorrection(x, pc); });
+    curve(f, "/paperCurves/f_q", logspace(1e-7, 1, 200),
+          [&](double x) { return rh::creepCorrection(x, pc); });
 
     // all points
     {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -115,6 +116,8 @@ void runStage
         sr.x.push_back(st.x(p));
         sr.y.push_back(y);
         sr.run.push_back(p.run);
+        sr.cell.push_back(p.cell);
+        sr.mu.push_back(p.mu);
     }
     sr.nPoints = pts.size();
     std::ostringstream msg;
@@ -127,6 +130,23 @@ void runStage
     std::vector<std::vector<Member>> candidates = st.candidates;
     const auto forced = set.forcedStageKeys.find(st.name);
     const bool isForced = forced != set.forcedStageKeys.end();
+    // candidate sets ruled out by the bootstrap errors of an earlier round
+    const auto skip = set.skippedCandidates.find(st.name);
+    if (!isForced && skip != set.skippedCandidates.end())
+    {
+        const std::size_t n = std::min(skip->second, candidates.size());
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            std::string names;
+            for (Member mm : candidates[k])
+                names += std::string(names.empty() ? "" : ", ") + keyOf(mm);
+            msg << "(" << names << ") not determined by the bootstrap "
+                   "errors (relative error above "
+                << shortNumber(set.maxRelativeError) << "); ";
+        }
+        candidates.erase(candidates.begin(),
+                         candidates.begin() + std::ptrdiff_t(n));
+    }
     if (isForced)
     {
         candidates.clear();
@@ -589,9 +609,56 @@ FitReport fitRheology
     {
         (cg.material.capillaryForceMax == 0 ? nDry : nWet) += 1;
     }
-    FitReport rep = fitSequential(fitPoints(runs), nDry, nWet, set);
-    rep.protocol = "sequential";
-    estimateUncertainty(runs, set, rep);   // and the joint fit
+    // CHOICE: a coefficient is determined when its HONEST (bootstrap)
+    // relative error is below maxRelativeError, not only its naive one: a
+    // stage whose keys fail is refitted with its next smaller candidate set
+    // (e.g. mu_o alone for mu_I), and a joint fit whose keys fail is left
+    // out, then the errors are estimated anew (at most 4 rounds). Without
+    // this the choice of what is fitted changed between realizations.
+    const std::vector<FitPoint> points = fitPoints(runs);
+    FitSettings s = set;
+    FitReport rep;
+    std::vector<std::string> notes;
+    for (int round = 0; ; ++round)
+    {
+        rep = fitSequential(points, nDry, nWet, s);
+        rep.protocol = "sequential";
+        estimateUncertainty(runs, s, rep);   // and the joint fit
+        if (round == 4) break;
+        std::set<std::string> shrink;
+        bool dropJoint = false;
+        std::string which;
+        for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+        {
+            const CoefficientEstimate& e = rep.estimates[k];
+            if (!e.fitted || !std::isfinite(e.stdErrorBootstrap)
+             || e.stdErrorBootstrap <= s.maxRelativeError*std::abs(e.value))
+            {
+                continue;
+            }
+            which += std::string(which.empty() ? "" : ", ")
+                   + rh::coefficientKeys()[k].key + " = "
+                   + shortNumber(e.value) + " +- "
+                   + shortNumber(e.stdErrorBootstrap);
+            if (e.stage.rfind("joint/", 0) == 0) dropJoint = true;
+            else shrink.insert(e.stage);
+        }
+        if (which.empty()) break;
+        // the joint fit goes first: the stages' own values may hold
+        if (dropJoint && s.jointFit)
+        {
+            s.jointFit = false;
+            notes.push_back("joint fit left out: bootstrap errors above "
+                + shortNumber(s.maxRelativeError) + " of the value (" + which
+                + ")");
+            continue;
+        }
+        for (const std::string& st : shrink) s.skippedCandidates[st] += 1;
+        notes.push_back("stage(s) refitted with fewer coefficients: bootstrap "
+            "errors above " + shortNumber(s.maxRelativeError)
+            + " of the value (" + which + ")");
+    }
+    rep.messages.insert(rep.messages.end(), notes.begin(), notes.end());
 
     // per run: summary, power law, shear band
     for (std::size_t k = 0; k < runs.size(); ++k)

@@ -79,6 +79,9 @@ struct FitSettings
     //- Stage name -> the keys it fits, no fallback, no acceptance checks
     //  (the bootstrap refits each resample with the full fit's choice)
     std::map<std::string, std::vector<std::string>> forcedStageKeys;
+    //- Stage name -> how many of its preferred candidate sets to pass over
+    //  (set by fitRheology when the bootstrap errors rule them out)
+    std::map<std::string, std::size_t> skippedCandidates;
 
     std::string protocol = "sequential"; //!< or "paper" (paperProtocol.hpp)
 };
@@ -93,6 +96,8 @@ struct StageResult
     std::string message;
     std::vector<double> x, y;         //!< the data used (x: stage variable)
     std::vector<std::size_t> run;
+    std::vector<std::size_t> cell;    //!< of each point in its run
+    std::vector<double> mu;           //!< the point's mu (y = mu / others)
 };
 
 struct CoefficientEstimate
@@ -216,6 +221,8 @@ struct FitReport
     std::vector<RunDecorrelation> decorrelation;   //!< per run
     BootstrapSummary bootstrap;
     std::vector<FixedPointValue> fixedPoints;
+    //- Bootstrap standard deviation of mu per run and cell (empty: none)
+    std::vector<std::vector<double>> sigmaMu;
     std::size_t replicas = 1;             //!< independent realizations pooled
     std::vector<std::uint64_t> seeds;     //!< of the realizations, if known
     std::vector<RateCreepFit> creepPerRate;   //!< paper protocol only

@@ -244,9 +244,16 @@ void refineJointly
         {
             const Eigen::Index e = Eigen::Index(k);
             const double v = f.params(e);
+            const double se = f.standardErrors(e);
             if (v <= pb.lower(e)*(1 + 1e-9) + 1e-300
              || v >= pb.upper(e)*(1 - 1e-9))
                 why = J.keys[k] + " at its search bound " + shortNumber(v);
+            else if (!(se <= set.maxRelativeError*std::abs(v)))
+                why = J.keys[k] + " = " + shortNumber(v) + " +- "
+                    + shortNumber(se) + ", relative error above "
+                    + shortNumber(set.maxRelativeError)
+                    + " (the product law's factors trade against each other "
+                      "on these data)";
         }
         if (why.empty()) why = rh::validate(c);
     }
@@ -374,6 +381,7 @@ void estimateUncertainty
                 sigmaMu[k][c] = std::sqrt(m2[c]/(n[c] - 1));
         }
     });
+    rep.sigmaMu = sigmaMu;
     const PointSigma sigma = [&sigmaMu](const FitPoint& p)
     {
         return p.run < sigmaMu.size() && p.cell < sigmaMu[p.run].size()
@@ -491,7 +499,11 @@ void estimateUncertainty
     for (std::size_t q = 0; q < nk; ++q)
     {
         CoefficientEstimate& e = rep.estimates[indexOfKey(keys[q])];
-        e.stdErrorBootstrap = std::sqrt(B.covariance(Eigen::Index(q), Eigen::Index(q)));
+        // CHOICE: the standard deviation over the resamples (on the quick
+        // campaign it agrees with the half-width of the central 68 % within
+        // 10-30 %: no heavy tails)
+        e.stdErrorBootstrap =
+            std::sqrt(B.covariance(Eigen::Index(q), Eigen::Index(q)));
         e.stdError = e.stdErrorBootstrap;
     }
     if (rep.joint.done)

@@ -11,6 +11,8 @@ Writes into OUTDIR:
   etaStar.png  eta* against I per Bo_g, power-law fits          (Fig. rheology)
   omega.png    omega(r) profiles per height with the erf fits   (Sec. 6.1)
   width.png    W(z) with the fit W_top [1 - (1 - z/H)^2]^beta   (Eq. width2)
+The stage plots show each point with its cell's bootstrap error bar, the
+fitted curve with its 16-84 % bootstrap band and the paper's appendix curve.
 Every model curve is read from fit.h5 (sampled there from the rheology core):
 this script contains no formula of the rheology.
 """
@@ -38,18 +40,38 @@ def stagePlot(f, stage, curve, xlabel, ylabel, out, logx=True):
     g = f["stages/" + stage]
     x, y = g["x"][()], g["y"][()]
     fig, ax = plt.subplots(figsize=(5, 4))
+    yerr = g["yError"][()] if "yError" in g else None
     if len(x):
         run = g["run"][()]
         for k in np.unique(run):
             m = run == k
-            ax.plot(x[m], y[m], ".", ms=4, label=runLabel(f, int(k)))
+            if yerr is not None and np.any(np.isfinite(yerr[m])):
+                # error bars: each cell's bootstrap sigma of mu
+                ax.errorbar(x[m], y[m], yerr=np.nan_to_num(yerr[m]), fmt=".",
+                            ms=3, elinewidth=0.4, alpha=0.6,
+                            label=runLabel(f, int(k)))
+            else:
+                ax.plot(x[m], y[m], ".", ms=4, label=runLabel(f, int(k)))
     c = f["curves/" + curve]
     cx, cy = c["x"][()], c["y"][()]
+    keep = np.ones(len(cx), bool)
     if len(x):
         lo, hi = np.min(x) / 3, np.max(x) * 3
         keep = (cx >= lo) & (cx <= hi)
-        cx, cy = cx[keep], cy[keep]
-    ax.plot(cx, cy, "k-", label=g.attrs["fitted"] or "(kept)")
+    if "bands/" + curve in f:
+        b = f["bands/" + curve]
+        bx, blo, bhi = b["x"][()], b["lo"][()], b["hi"][()]
+        bk = (bx >= cx[keep].min()) & (bx <= cx[keep].max()) if keep.any() \
+            else np.ones(len(bx), bool)
+        ax.fill_between(bx[bk], blo[bk], bhi[bk], color="0.6", alpha=0.5,
+                        lw=0, label="16-84 % band (bootstrap)")
+    ax.plot(cx[keep], cy[keep], "k-", label=g.attrs["fitted"] or "(kept)")
+    if "paperCurves/" + curve in f:
+        p = f["paperCurves/" + curve]
+        px, py = p["x"][()], p["y"][()]
+        pk = (px >= cx[keep].min()) & (px <= cx[keep].max()) if keep.any() \
+            else np.ones(len(px), bool)
+        ax.plot(px[pk], py[pk], "r--", lw=1, label="paper (appendix)")
     if logx:
         ax.set_xscale("log")
     # another protocol's stage divides by other factors: its formula says

@@ -21,7 +21,7 @@ function(calibration_add_test name)
     endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-        PROPERTIES LABELS "${label}")
+        PROPERTIES LABELS "${label}" TIMEOUT 3600)
 endfunction()
 
 calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
@@ -39,6 +39,12 @@ if(TARGET demCore)
     target_compile_definitions(testSmokeCampaign PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>")
     add_dependencies(testSmokeCampaign demCore)
+    # three quick campaigns of different seeds: the errors hold (--full)
+    calibration_add_test(testReproducibility SOURCES testReproducibility.cpp
+                         LABEL long)
+    target_compile_definitions(testReproducibility PRIVATE
+        DEMCORE_EXE="$<TARGET_FILE:demCore>")
+    add_dependencies(testReproducibility demCore)
     # a real single-node Slurm on localhost (localSlurm.sh: installs and
     # starts it, as root): only with ./Alltest --full
     calibration_add_test(testSlurmCampaign SOURCES testSlurmCampaign.cpp
