@@ -46,7 +46,9 @@ double integratedAutocorrelationTime
             }
             c[k] = s/double(T - k);
         }
-        if (!(c[0] > 0)) continue;
+        // constant up to rounding: no information (its normalised
+        // autocorrelation would be of the rounding)
+        if (!(c[0] > 1e-24*std::max(1.0, mean*mean))) continue;
         for (std::size_t k = 0; k <= maxLag; ++k) rho[k] += c[k]/c[0];
         ++used;
     }

@@ -391,9 +391,17 @@ void estimateUncertainty
     // 4. the joint fit of the full data, weighted
     FitSettings forced = set;
     forced.forcedStageKeys.clear();
+    // the keys each stage fitted in ANY pass (a stage may fall back to
+    // fewer keys in a later pass; the earlier fit's value stands)
     for (const StageResult& s : rep.stages)
     {
-        forced.forcedStageKeys[s.name] = s.fitted;
+        forced.forcedStageKeys[s.name].clear();
+    }
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const CoefficientEstimate& e = rep.estimates[k];
+        if (e.fitted)
+            forced.forcedStageKeys[e.stage].push_back(rh::coefficientKeys()[k].key);
     }
     if (set.jointFit)
     {
