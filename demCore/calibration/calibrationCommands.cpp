@@ -278,8 +278,9 @@ void addFit(CLI::App& app)
     fit->add_option("--bootstrap-seed", o->s.bootstrapSeed,
                     "seed of the bootstrap's random blocks")
         ->default_val(20170413);
-    fit->add_flag("--no-joint", [o](std::int64_t) { o->s.jointFit = false; },
-                  "skip the joint refinement after the sequential stages");
+    fit->add_flag("--joint", o->s.jointFit,
+                  "refine every fitted coefficient jointly after the "
+                  "sequential stages (kept when all are determined)");
     fit->add_option("--protocol", o->s.protocol,
                     "sequential (default: the iterated sequence) or paper "
                     "(the paper's Sec. 4-5 steps, one I* per rotation rate)")

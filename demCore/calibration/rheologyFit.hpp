@@ -71,8 +71,13 @@ struct FitSettings
     std::size_t minPointsPerParameter = 3;
     int nPasses = 3;                  //!< 1: the paper's single pass
 
-    //- The joint refinement of all fitted coefficients (uncertainty.hpp)
-    bool jointFit = true;
+    //- The joint refinement of all fitted coefficients (uncertainty.hpp).
+    //  CHOICE: off by default. On the quick campaign's data it is accepted
+    //  in some realizations only (mu_o trades against f_g and f_q); where
+    //  it was, it estimated another quantity than the sequential stages
+    //  (mu_o 0.142 +- 0.004 against 0.146 .. 0.171 sequentially in five
+    //  other seeds), so the estimator changed with the realization
+    bool jointFit = false;
     //- Bootstrap resamples of the error estimate (0: naive errors only)
     std::size_t resamples = 200;
     std::uint64_t bootstrapSeed = 20170413;

@@ -207,10 +207,9 @@ TEST(RheologyFit, NoWetRunAndNarrowInertialRange)
         const double p = (10 + 100*U(gen))*2000*2.2e-3*9.81;  // p* < 0.09
         dry.add(I, p, muOf(c, dry.cg.material, I, p, N(gen)), true, true);
     }
-    // the sequential stages' choice (the joint fit trades mu_o against f_q
-    // on so narrow a range; it is tested on its own)
+    // the sequential stages' choice (the joint fit, off by default, trades
+    // mu_o against f_q on so narrow a range; it is tested on its own)
     FitSettings seq;
-    seq.jointFit = false;
     const FitReport rep = fitRheology({dry.cg}, seq);
     auto est = [&](double rh::Coefficients::* m) -> const CoefficientEstimate&
     {
@@ -349,4 +348,39 @@ TEST(ShearBand, ErfProfilesAndWidthLawRecovered)
     EXPECT_NEAR(a.beta, beta, 1e-3);
     std::printf("shear band: %zu rows, W_top = %.5f +- %.2g, beta = %.4f +- "
                 "%.2g\n", a.rows.size(), a.Wtop, a.seWtop, a.beta, a.seBeta);
+}
+
+
+TEST(RheologyFit, JointFitRecoversKnownCoefficients)
+{
+    // the synthetic campaign (1 % noise, wide ranges): the joint fit of
+    // every coefficient the stages fitted is accepted and recovers the
+    // truth within 3 of its (naive, unweighted: no time slices) errors
+    std::mt19937 gen(4242);
+    const std::vector<CgResult> runs = syntheticCampaign(gen, 0.01, true);
+    FitSettings set;
+    set.jointFit = true;
+    const FitReport rep = fitRheology(runs, set);
+    ASSERT_TRUE(rep.joint.done) << rep.joint.message;
+    EXPECT_EQ(rep.protocol, "sequential + joint");
+    EXPECT_FALSE(rep.joint.weighted);
+    EXPECT_EQ(rep.joint.keys.size(), rh::nCoefficientKeys);
+    EXPECT_EQ(rep.joint.covarianceNaive.rows(),
+              Eigen::Index(rh::nCoefficientKeys));
+    const rh::Coefficients c = truth();
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        const rh::CoefficientKey& key = rh::coefficientKeys()[k];
+        const CoefficientEstimate& e = rep.estimates[k];
+        const double want = c.*(key.member);
+        std::printf("joint %-9s true %-10.4g fit %-10.4g +- %-10.3g dev/se "
+                    "%.2f\n", key.key, want, e.value, e.stdErrorNaive,
+                    (e.value - want)/e.stdErrorNaive);
+        EXPECT_EQ(e.stage.rfind("joint/", 0), 0u) << key.key;
+        EXPECT_LT(std::abs(e.value - want), 3*e.stdErrorNaive) << key.key;
+    }
+    // the residual scatter is the 1 % noise: chi2/dof = Var(0.01 mu)
+    double mu2 = 0;
+    for (const FitPoint& p : rep.points) mu2 += p.mu*p.mu/rep.points.size();
+    EXPECT_NEAR(std::sqrt(rep.joint.chi2PerDof/mu2), 0.01, 0.003);
 }
