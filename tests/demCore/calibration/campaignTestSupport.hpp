@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace campaignTest
@@ -33,6 +34,15 @@ inline std::string foam(const std::string& args, int& rc)
 {
     return shell("bash -c '. \"" GRANULAR_PROJECT_DIR "/etc/bashrc\" && "
                  + args + "' 2>&1", rc);
+}
+
+//- A file's whole text ("" when it cannot be read)
+inline std::string readText(const std::filesystem::path& p)
+{
+    std::ifstream in(p);
+    std::string text((std::istreambuf_iterator<char>(in)),
+                     std::istreambuf_iterator<char>());
+    return text;
 }
 
 //- How often what stands in text

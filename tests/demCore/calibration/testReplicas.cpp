@@ -18,19 +18,6 @@ using namespace demcore::calibration;
 using campaignTest::count;
 using campaignTest::shell;
 
-namespace
-{
-
-std::string readFile(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
-
-} // namespace
-
 
 TEST(Replicas, DryRunListsEveryReplicaWithItsSeedAndPacking)
 {
@@ -39,7 +26,7 @@ TEST(Replicas, DryRunListsEveryReplicaWithItsSeedAndPacking)
     campaignTest::writeSmokeCampaign(dir);
     {
         // replicas = 3 in [campaign]
-        std::string text = readFile(dir/"smoke.toml");
+        std::string text = campaignTest::readText(dir/"smoke.toml");
         text.insert(text.find("threadsPerRun"), "replicas = 3\n");
         std::ofstream(dir/"smoke.toml") << text;
     }
@@ -57,16 +44,16 @@ TEST(Replicas, DryRunListsEveryReplicaWithItsSeedAndPacking)
     EXPECT_EQ(count(out, " run "), 6u) << out;
     EXPECT_EQ(count(out, "configs/wet_r2.toml"), 1u) << out;
     // replica k: run.seed = 7 + k, and its shared packing
-    const std::string r0 = readFile(dir/"out/configs/dry.toml");
-    const std::string r2 = readFile(dir/"out/configs/wet_r2.toml");
+    const std::string r0 = campaignTest::readText(dir/"out/configs/dry.toml");
+    const std::string r2 = campaignTest::readText(dir/"out/configs/wet_r2.toml");
     EXPECT_NE(r0.find("seed = 7"), std::string::npos) << r0;
     EXPECT_NE(r2.find("seed = 9"), std::string::npos) << r2;
     EXPECT_NE(r2.find("packing_r2.h5"), std::string::npos) << r2;
-    const std::string p1 = readFile(dir/"out/configs/packing_r1.toml");
+    const std::string p1 = campaignTest::readText(dir/"out/configs/packing_r1.toml");
     EXPECT_NE(p1.find("seed = 8"), std::string::npos) << p1;
 
     // bad values, named
-    std::string text = readFile(dir/"smoke.toml");
+    std::string text = campaignTest::readText(dir/"smoke.toml");
     text.replace(text.find("replicas = 3"), 12, "replicas = 0");
     std::ofstream(dir/"smoke.toml") << text;
     const std::string bad = shell(cmd, rc);

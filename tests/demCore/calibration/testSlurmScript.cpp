@@ -23,13 +23,6 @@ using campaignTest::shell;
 namespace
 {
 
-std::string readText(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
 
 // A campaign of three runs at three threads each, and a stand-in engine that
 // prints its arguments (and writes the packing it is asked to prepare)
@@ -82,7 +75,7 @@ TEST(SlurmScript, ArrayRangeDependenciesCpusAndAbsolutePaths)
     EXPECT_NE(out.find("submit with:\n    '" + (s/"submit.sh").string()
                        + "'"), std::string::npos) << out;
 
-    const std::string runs = readText(s/"runs.sbatch");
+    const std::string runs = campaignTest::readText(s/"runs.sbatch");
     EXPECT_EQ(count(runs, "\n#SBATCH --array=0-2\n"), 1u) << runs;
     EXPECT_EQ(count(runs, "\n#SBATCH --cpus-per-task=3\n"), 1u) << runs;
     EXPECT_EQ(count(runs, " -t 3 --log "), 2u) << runs;   // echo and exec
@@ -98,20 +91,20 @@ TEST(SlurmScript, ArrayRangeDependenciesCpusAndAbsolutePaths)
     EXPECT_NE(runs.find("#SBATCH --output=" + (s/"logs").string()
                         + "/runs-%A_%a.out\n"), std::string::npos) << runs;
 
-    const std::string packing = readText(s/"packing.sbatch");
+    const std::string packing = campaignTest::readText(s/"packing.sbatch");
     EXPECT_EQ(count(packing, "\n#SBATCH --cpus-per-task=3\n"), 1u) << packing;
     EXPECT_NE(packing.find("'" + (dir/"smokeCell.toml").string() + "'"),
               std::string::npos) << packing;
     EXPECT_NE(packing.find("'" + (dir/"out"/"packing.h5").string() + "'"),
               std::string::npos) << packing;
 
-    const std::string fit = readText(s/"fit.sbatch");
+    const std::string fit = campaignTest::readText(s/"fit.sbatch");
     EXPECT_NE(fit.find(exe + " calibrate '" + (dir/"three.toml").string()
                        + "' -o '" + (dir/"out").string() + "' --demcore "
                        + exe), std::string::npos) << fit;
     EXPECT_EQ(count(fit, "\n#SBATCH --cpus-per-task=3\n"), 1u) << fit;
 
-    const std::string submit = readText(s/"submit.sh");
+    const std::string submit = campaignTest::readText(s/"submit.sh");
     EXPECT_NE(submit.find("\nhere='" + s.string() + "'\n"), std::string::npos)
         << submit;
     EXPECT_NE(submit.find("packing=$(jobId \"$@\" \"$here/packing.sbatch\")"),
@@ -133,16 +126,16 @@ TEST(SlurmScript, ArrayRangeDependenciesCpusAndAbsolutePaths)
     // no packing job, the array first
     std::string again = emit(dir, "-j 2", rc);
     ASSERT_EQ(rc, 0) << again;
-    EXPECT_EQ(count(readText(s/"runs.sbatch"), "\n#SBATCH --array=0-2%2\n"),
+    EXPECT_EQ(count(campaignTest::readText(s/"runs.sbatch"), "\n#SBATCH --array=0-2%2\n"),
               1u);
     const fs::path own = threeRunCampaign("slurmOwnPacking",
         "jobs = 1\nsharedPacking = false\n");
     again = emit(own, "", rc);
     ASSERT_EQ(rc, 0) << again;
     EXPECT_FALSE(fs::exists(own/"slurm"/"packing.sbatch"));
-    EXPECT_EQ(count(readText(own/"slurm"/"runs.sbatch"),
+    EXPECT_EQ(count(campaignTest::readText(own/"slurm"/"runs.sbatch"),
                     "\n#SBATCH --array=0-2%1\n"), 1u);
-    const std::string ownSubmit = readText(own/"slurm"/"submit.sh");
+    const std::string ownSubmit = campaignTest::readText(own/"slurm"/"submit.sh");
     EXPECT_EQ(count(ownSubmit, "afterok"), 1u) << ownSubmit;
     EXPECT_NE(ownSubmit.find("runs=$(jobId \"$@\" \"$here/runs.sbatch\")"),
               std::string::npos) << ownSubmit;
