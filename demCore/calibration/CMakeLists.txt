@@ -37,6 +37,7 @@ add_library(demCoreCalibration STATIC
     timeSeries.cpp
     rheologyFit.cpp
     uncertainty.cpp
+    steadyState.cpp
     paperProtocol.cpp
     shearBandFit.cpp
     fitOutput.cpp

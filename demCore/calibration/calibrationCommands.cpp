@@ -159,6 +159,10 @@ void addCg(CLI::App& app)
     cg->add_option("-o,--output", o->output,
                    "output cg.h5 (one run only; default RUN/cg.h5)");
     cg->add_flag("--no-csv", o->noCsv, "do not write the CSV table");
+    cg->add_flag("--steady-start", o->s.steadyStart,
+                 "start the window at the detected steady state (torque on "
+                 "the driving particles and kinetic energy at a plateau; at "
+                 "least --t-start)");
     cg->add_option("--max-slices", o->s.maxTimeSlices,
                    "time slices kept for the bootstrap (0: none)")
         ->default_val(64);
@@ -214,6 +218,9 @@ void addCg(CLI::App& app)
                     writeCgCsv(res, csv.string());
                 }
                 const CgDecorrelation d = decorrelationTime(res);
+                if (!res.steadyStateMessage.empty())
+                    std::cout << "demCore cg: " << snap << ": "
+                              << res.steadyStateMessage << "\n";
                 std::cout << "demCore cg: " << snap << ": " << res.nSnapshots
                           << " snapshots (t = " << res.tFirst << " .. "
                           << res.tLast << " s), " << res.nr << " x " << res.nz

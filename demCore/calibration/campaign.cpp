@@ -343,7 +343,22 @@ Campaign loadCampaign
             "kernel", "width", "cutoff", "excludeR", "excludeZ",
             "maxTimeSlices", "shearStress"});
         CgSettings& s = c.cg;
-        if (g.contains("tStart")) s.tStart = number(g.at("tStart"), path, "tStart");
+        if (g.contains("tStart"))
+        {
+            const toml::value& v = g.at("tStart");
+            if (v.is_string())
+            {
+                if (v.as_string().str != "auto")
+                    bad(path, "[cg] tStart = '" + v.as_string().str
+                        + "' is not allowed: a time [s] or \"auto\" (the "
+                          "detected steady state)");
+                s.steadyStart = true;
+            }
+            else
+            {
+                s.tStart = number(v, path, "tStart");
+            }
+        }
         if (g.contains("tEnd")) s.tEnd = number(g.at("tEnd"), path, "tEnd");
         if (g.contains("stride"))
             s.stride = static_cast<std::size_t>(g.at("stride").as_integer());
@@ -674,6 +689,9 @@ int calibrate(const Campaign& c, const CalibrateOptions& o)
         writeCgH5(res, (fs::path(r.dir)/"cg.h5").string());
         writeCgCsv(res, (fs::path(r.dir)/"cg.csv").string());
         const CgDecorrelation d = decorrelationTime(res);
+        if (!res.steadyStateMessage.empty())
+            std::cout << "  cg " << r.name << ": " << res.steadyStateMessage
+                      << "\n";
         std::cout << "  cg " << r.name << ": " << res.nSnapshots
                   << " snapshots, " << res.nCentre << " centre / "
                   << res.nCritical << " critical cells; decorrelation time "

@@ -1,4 +1,5 @@
 #include "coarseGraining.hpp"
+#include "steadyState.hpp"
 #include "timeSeries.hpp"
 
 #include <algorithm>
@@ -384,8 +385,20 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
     {
         throw std::invalid_argument(msg);
     }
-    const std::vector<SnapshotEntry> all =
-        file.window(settings.tStart, settings.tEnd);
+    double tStart = settings.tStart;
+    std::string steadyMessage;
+    if (settings.steadyStart)
+    {
+        const SteadyState st = detectSteadyState(file);
+        steadyMessage = st.message;
+        if (!st.found)
+        {
+            throw std::runtime_error("snapshot file '" + file.path()
+                + "': tStart = auto: " + st.message + "; give tStart");
+        }
+        tStart = std::max(tStart, st.tStart);
+    }
+    const std::vector<SnapshotEntry> all = file.window(tStart, settings.tEnd);
     std::vector<SnapshotEntry> use;
     for (std::size_t k = 0; k < all.size(); k += settings.stride)
     {
@@ -703,6 +716,7 @@ CgResult coarseGrain(const SnapshotFile& file, const CgSettings& settings)
     }
 
     // time averages and the fields
+    res.steadyStateMessage = steadyMessage;
     fieldsFromSums(S, double(use.size()), res);
     deriveRheology(res);
     return res;

@@ -152,6 +152,11 @@ struct CgSettings
     //  time): the window's snapshots in at most this many contiguous groups
     //  of nearly equal size; 0: none kept
     std::size_t maxTimeSlices = 64;
+
+    //- The window starts at the run's detected steady state
+    //  (steadyState.hpp; at least tStart): cg --steady-start, a campaign's
+    //  [cg] tStart = "auto"
+    bool steadyStart = false;
 };
 
 //- The sums of the coarse-graining per time slice (a contiguous group of
@@ -230,6 +235,8 @@ struct CgResult
 
     //- Per-slice sums (empty: none kept, or an older cg.h5)
     CgTimeSlices slices;
+    //- With settings.steadyStart: the detection's line (else empty)
+    std::string steadyStateMessage;
     // the stress on the shear planes (NaN where undefined); tau above stays
     // sqrt(s:s/2), mu and etaStar follow settings.shearStress
     std::vector<double> tauShearPlanes, muShearPlanes;
