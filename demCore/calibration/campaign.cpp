@@ -85,13 +85,7 @@ std::string readText(const fs::path& p)
 std::string quote(const std::string& s)
 {
     if (s.find_first_of(" '\"\\$") == std::string::npos) return s;
-    std::string q = "'";
-    for (char c : s)
-    {
-        if (c == '\'') q += "'\\''";
-        else q += c;
-    }
-    return q + "'";
+    return shellWord(s);
 }
 
 std::string joinCmd(const std::vector<std::string>& argv)
@@ -212,6 +206,14 @@ std::string runConfigText
 }
 
 } // namespace
+
+
+std::string shellWord(const std::string& s)
+{
+    std::string q = "'";
+    for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return q + "'";
+}
 
 
 std::string packingPath(const Campaign& c, std::size_t replica)
@@ -497,18 +499,21 @@ Campaign loadCampaign
     }
     // replicas: every run again from the packing of replica k's seed
     const std::vector<CampaignRun> first = c.runs;
+    for (const CampaignRun& run : first)
+    {
+        for (const auto& ov : run.overrides)
+        {
+            if (ov.first == "run.seed" && c.replicas > 1)
+                bad(path, "run '" + run.name + "' overrides run.seed: "
+                    "not allowed with replicas > 1 (replica k uses the "
+                    "base seed + k)");
+        }
+    }
     c.runs.clear();
     for (std::size_t k = 0; k < c.replicas; ++k)
     {
         for (CampaignRun run : first)
         {
-            for (const auto& ov : run.overrides)
-            {
-                if (ov.first == "run.seed" && c.replicas > 1)
-                    bad(path, "run '" + run.name + "' overrides run.seed: "
-                        "not allowed with replicas > 1 (replica k uses the "
-                        "base seed + k)");
-            }
             run.replica = k;
             run.seed = c.seed + std::int64_t(k);
             if (k > 0) run.name += "_r" + std::to_string(k);

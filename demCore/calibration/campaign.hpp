@@ -91,6 +91,10 @@ struct CalibrateOptions
     std::string emitDir;         //!<   instead of running (slurmScript.hpp)
 };
 
+//- One word for a POSIX shell: always single-quoted ('\'' for a quote
+//  inside)
+std::string shellWord(const std::string& s);
+
 //- The shared packing of a replica: CAMPAIGN/packing.h5 for replica 0,
 //  CAMPAIGN/packing_r<k>.h5 for replica k
 std::string packingPath(const Campaign& c, std::size_t replica);

@@ -40,14 +40,16 @@ const char* keyOf(Member m)
 
 Member memberOf(const std::string& key)
 {
-    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
-    {
-        if (key == rh::coefficientKeys()[k].key)
-        {
-            return rh::coefficientKeys()[k].member;
-        }
-    }
-    throw std::invalid_argument("fit: unknown coefficient key '" + key + "'");
+    return rh::coefficientKeys()[coefficientIndex(key)].member;
+}
+
+// "k1, k2, ..." of a candidate set
+std::string keyList(const std::vector<Member>& keys)
+{
+    std::string names;
+    for (Member mm : keys)
+        names += std::string(names.empty() ? "" : ", ") + keyOf(mm);
+    return names;
 }
 
 // search bounds of each coefficient (inside validate()'s ranges)
@@ -137,10 +139,7 @@ void runStage
         const std::size_t n = std::min(skip->second, candidates.size());
         for (std::size_t k = 0; k < n; ++k)
         {
-            std::string names;
-            for (Member mm : candidates[k])
-                names += std::string(names.empty() ? "" : ", ") + keyOf(mm);
-            msg << "(" << names << ") not determined by the bootstrap "
+            msg << "(" << keyList(candidates[k]) << ") not determined by the bootstrap "
                    "errors (relative error above "
                 << shortNumber(set.maxRelativeError) << "); ";
         }
@@ -169,9 +168,7 @@ void runStage
             break;
         }
         const std::size_t m = cand.size();
-        std::string names;
-        for (Member mm : cand) names += std::string(names.empty() ? "" : ", ")
-                                      + keyOf(mm);
+        const std::string names = keyList(cand);
         if (pts.size() < set.minPointsPerParameter*m || pts.size() <= m)
         {
             msg << "(" << names << "): " << pts.size() << " points, need "
@@ -294,6 +291,19 @@ std::string shortNumber(double v)
     os.precision(4);
     os << v;
     return os.str();
+}
+
+
+std::size_t coefficientIndex(const std::string& key)
+{
+    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
+    {
+        if (key == rh::coefficientKeys()[k].key)
+        {
+            return k;
+        }
+    }
+    throw std::invalid_argument("fit: unknown coefficient key '" + key + "'");
 }
 
 

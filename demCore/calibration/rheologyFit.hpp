@@ -240,6 +240,10 @@ std::string shortNumber(double v);
 //- n points from a to b, equally spaced in log (the curves of the plots)
 std::vector<double> logspace(double a, double b, std::size_t n);
 
+//- The index of a coefficient key in rheologyCore's coefficientKeys();
+//  throws std::invalid_argument naming an unknown key
+std::size_t coefficientIndex(const std::string& key);
+
 //- The fit's search bounds of a coefficient (inside validate()'s ranges);
 //  throws std::invalid_argument for an unknown key
 void coefficientSearchBounds(const std::string& key, double& lo, double& hi);

@@ -25,19 +25,12 @@ namespace
     throw std::runtime_error("--emit " + value + ": " + what);
 }
 
-// One word for bash: always single-quoted ('\'' for a quote inside)
-std::string word(const std::string& s)
-{
-    std::string q = "'";
-    for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-    return q + "'";
-}
 
 // A bash array literal of the words
 std::string wordArray(const std::vector<std::string>& v)
 {
     std::string s = "(";
-    for (const std::string& w : v) s += (s.size() > 1 ? " " : "") + word(w);
+    for (const std::string& w : v) s += (s.size() > 1 ? " " : "") + shellWord(w);
     return s + ")";
 }
 
@@ -178,15 +171,15 @@ SlurmScripts slurmScripts
                                 "prepare); nothing to do when it exists")
            << "#SBATCH --output=" << logs << "/packing-%j.out\n"
            << "set -euo pipefail\n"
-           << "demCore=" << word(exe) << "\n";
+           << "demCore=" << shellWord(exe) << "\n";
         // one packing per replica (its own seed), one after the other
         for (std::size_t k = 0; k < c.replicas; ++k)
         {
-            os << "packing=" << word(packingPath(c, k)) << "\n"
+            os << "packing=" << shellWord(packingPath(c, k)) << "\n"
                << "if [ -f \"$packing\" ]; then\n"
                << "    echo \"shared packing present: $packing\"\n"
                << "else\n"
-               << "    \"$demCore\" prepare " << word(packingConfig(c, k))
+               << "    \"$demCore\" prepare " << shellWord(packingConfig(c, k))
                << " -o \"$packing.part\" -t " << threads << "\n"
                << "    mv -f \"$packing.part\" \"$packing\"\n"
                << "fi\n";
@@ -212,7 +205,7 @@ SlurmScripts slurmScripts
            << "#SBATCH --output=" << logs << "/runs-%A_%a.out\n"
            << "#SBATCH --kill-on-invalid-dep=yes\n"
            << "set -euo pipefail\n"
-           << "demCore=" << word(exe) << "\n"
+           << "demCore=" << shellWord(exe) << "\n"
            << "names=" << wordArray(names) << "\n"
            << "configs=" << wordArray(configs) << "\n"
            << "dirs=" << wordArray(dirs) << "\n"
@@ -261,10 +254,10 @@ SlurmScripts slurmScripts
            // every run is finished (afterok), so calibrate skips them all
            // and goes on with cg and fit; -j 1 keeps it to its allocation
            // should a run be missing after all
-           << word(exe) << " calibrate " << word(c.file) << " -o "
-           << word(c.output) << " --demcore " << word(exe) << " -j 1"
+           << shellWord(exe) << " calibrate " << shellWord(c.file) << " -o "
+           << shellWord(c.output) << " --demcore " << shellWord(exe) << " -j 1"
            << (o.noPlots ? " --no-plots" : "") << "\n"
-           << "test -f " << word((fs::path(c.output)/"fit"/
+           << "test -f " << shellWord((fs::path(c.output)/"fit"/
                                   "granularCoefficients").string()) << "\n";
         s.fit = os.str();
     }
@@ -282,7 +275,7 @@ SlurmScripts slurmScripts
               "go to every sbatch\n"
            << "# (e.g. --partition=P --time=H:MM:SS --account=A).\n"
            << "set -euo pipefail\n"
-           << "here=" << word(dir) << "\n"
+           << "here=" << shellWord(dir) << "\n"
            << "jobId() { local id; id=$(sbatch --parsable \"$@\"); "
               "echo \"${id%%;*}\"; }\n";
         std::string after;
@@ -335,7 +328,7 @@ int emitScripts(const Campaign& c, const CalibrateOptions& o)
               << "\n"
               << "  submit.sh       submits them with the dependencies "
                  "(afterok); output in logs/\n"
-              << "submit with:\n    " << word((dir/"submit.sh").string())
+              << "submit with:\n    " << shellWord((dir/"submit.sh").string())
               << "\n";
     return 0;
 }

@@ -20,25 +20,15 @@ namespace
 {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double pi = 3.14159265358979323846;
-
-std::size_t indexOfKey(const std::string& key)
-{
-    for (std::size_t k = 0; k < rh::nCoefficientKeys; ++k)
-    {
-        if (key == rh::coefficientKeys()[k].key) return k;
-    }
-    throw std::invalid_argument("unknown coefficient key '" + key + "'");
-}
 
 double& member(rh::Coefficients& c, const std::string& key)
 {
-    return c.*(rh::coefficientKeys()[indexOfKey(key)].member);
+    return c.*(rh::coefficientKeys()[coefficientIndex(key)].member);
 }
 
 double memberValue(const rh::Coefficients& c, const std::string& key)
 {
-    return c.*(rh::coefficientKeys()[indexOfKey(key)].member);
+    return c.*(rh::coefficientKeys()[coefficientIndex(key)].member);
 }
 
 std::vector<std::string> fittedKeys(const FitReport& rep)
@@ -278,7 +268,7 @@ void refineJointly
     rep.coefficients = c;
     for (std::size_t k = 0; k < m; ++k)
     {
-        CoefficientEstimate& e = rep.estimates[indexOfKey(J.keys[k])];
+        CoefficientEstimate& e = rep.estimates[coefficientIndex(J.keys[k])];
         e.value = f.params(Eigen::Index(k));
         e.stdErrorNaive = f.covarianceOk
             ? f.standardErrors(Eigen::Index(k)) : nan;
@@ -434,7 +424,7 @@ void estimateUncertainty
             std::vector<double> v;
             for (const std::string& key : keys)
             {
-                if (!b.estimates[indexOfKey(key)].fitted)
+                if (!b.estimates[coefficientIndex(key)].fitted)
                 {
                     std::string why;
                     for (const StageResult& st : b.stages)
@@ -506,7 +496,7 @@ void estimateUncertainty
         }
     for (std::size_t q = 0; q < nk; ++q)
     {
-        CoefficientEstimate& e = rep.estimates[indexOfKey(keys[q])];
+        CoefficientEstimate& e = rep.estimates[coefficientIndex(keys[q])];
         // CHOICE: the standard deviation over the resamples (on the quick
         // campaign it agrees with the half-width of the central 68 % within
         // 10-30 %: no heavy tails)
@@ -519,13 +509,13 @@ void estimateUncertainty
         // the joint keys' block of the bootstrap covariance
         const std::size_t nj = rep.joint.keys.size();
         rep.joint.covariance.resize(Eigen::Index(nj), Eigen::Index(nj));
+        std::vector<Eigen::Index> at;    // of each joint key in keys
+        for (const std::string& k : rep.joint.keys)
+            at.push_back(std::find(keys.begin(), keys.end(), k) - keys.begin());
         for (std::size_t a = 0; a < nj; ++a)
             for (std::size_t b = 0; b < nj; ++b)
-            {
-                const auto ia = std::find(keys.begin(), keys.end(), rep.joint.keys[a]) - keys.begin();
-                const auto ib = std::find(keys.begin(), keys.end(), rep.joint.keys[b]) - keys.begin();
-                rep.joint.covariance(Eigen::Index(a), Eigen::Index(b)) = B.covariance(ia, ib);
-            }
+                rep.joint.covariance(Eigen::Index(a), Eigen::Index(b)) =
+                    B.covariance(at[a], at[b]);
     }
 
     // 7. the fitted functions at fixed arguments and their bands
@@ -576,7 +566,6 @@ void estimateUncertainty
         }
         B.bands.push_back(band);
     }
-    (void)pi;
 }
 
 
