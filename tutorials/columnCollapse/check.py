@@ -141,6 +141,44 @@ def scaling_laws(a):
     return lube, lajeunesse
 
 
+def collapse_outputs(out, rows, x, L0, H0, cell_size, cells):
+    """Write front.csv, profile.csv (the last row's h at x) and summary.csv
+    of a collapse into out; rows: dicts of time, front, height,
+    kineticEnergy, maxSpeed, area, h. The continuum's (analyse) and the
+    DEM's (bin/demCollapse.py) outputs, so both have the same definitions.
+    Returns the summary (dict)."""
+    os.makedirs(out, exist_ok=True)
+    keys = ["time", "front", "height", "kineticEnergy", "maxSpeed", "area"]
+    with open(os.path.join(out, "front.csv"), "w") as f:
+        f.write(",".join(keys) + "\n")
+        for r in rows:
+            f.write(",".join("%.8g" % r[k] for k in keys) + "\n")
+    with open(os.path.join(out, "profile.csv"), "w") as f:
+        f.write("x,h\n")
+        for xi, hi in zip(x, rows[-1]["h"]):
+            f.write("%.8g,%.8g\n" % (xi, hi))
+    end = rows[-1]
+    # stop: the first time after the kinetic energy's maximum when it is
+    # below 1 % of that maximum
+    ke = [r["kineticEnergy"] for r in rows]
+    i_max = int(np.argmax(ke))
+    stop = next((r["time"] for r in rows[i_max + 1:]
+                 if r["kineticEnergy"] < 0.01*ke[i_max]), float("nan"))
+    runout = end["front"] - L0
+    summary = dict(
+        aspectRatio=H0/L0, L0=L0, H0=H0, cellSize=cell_size, cells=cells,
+        finalFront=end["front"], runout=runout, finalHeight=end["height"],
+        runoutRatio=runout/L0, heightRatio=end["height"]/H0,
+        finalHeightOverL0=end["height"]/L0, stopTime=stop,
+        maxSpeedEnd=end["maxSpeed"],
+        areaChange=end["area"]/rows[0]["area"] - 1)
+    with open(os.path.join(out, "summary.csv"), "w") as f:
+        f.write("quantity,value\n")
+        for k, v in summary.items():
+            f.write("%s,%.8g\n" % (k, v))
+    return summary
+
+
 def analyse(case, aspect, out, checks=True):
     geo = geometry(case)
     nx, ny, dx = int(geo["NX"]), int(geo["NY"]), geo["DX"]
@@ -168,36 +206,8 @@ def analyse(case, aspect, out, checks=True):
             else 0.0,
             area=alpha.sum()*dx*dx, h=h))
 
-    os.makedirs(out, exist_ok=True)
-    keys = ["time", "front", "height", "kineticEnergy", "maxSpeed", "area"]
-    with open(os.path.join(out, "front.csv"), "w") as f:
-        f.write(",".join(keys) + "\n")
-        for r in rows:
-            f.write(",".join("%.8g" % r[k] for k in keys) + "\n")
-    with open(os.path.join(out, "profile.csv"), "w") as f:
-        f.write("x,h\n")
-        for xi, hi in zip(x, rows[-1]["h"]):
-            f.write("%.8g,%.8g\n" % (xi, hi))
-
+    summary = collapse_outputs(out, rows, x, L0, H0, dx, n)
     end = rows[-1]
-    ke_max = max(r["kineticEnergy"] for r in rows)
-    stop = next((r["time"] for r in rows
-                 if r["time"] > 0 and r["kineticEnergy"] < 0.01*ke_max
-                 and r["time"] > rows[int(np.argmax(
-                     [q["kineticEnergy"] for q in rows]))]["time"]),
-                float("nan"))
-    runout = end["front"] - L0
-    summary = dict(
-        aspectRatio=H0/L0, L0=L0, H0=H0, cellSize=dx, cells=n,
-        finalFront=end["front"], runout=runout, finalHeight=end["height"],
-        runoutRatio=runout/L0, heightRatio=end["height"]/H0,
-        finalHeightOverL0=end["height"]/L0, stopTime=stop,
-        maxSpeedEnd=end["maxSpeed"],
-        areaChange=end["area"]/rows[0]["area"] - 1)
-    with open(os.path.join(out, "summary.csv"), "w") as f:
-        f.write("quantity,value\n")
-        for k, v in summary.items():
-            f.write("%s,%.8g\n" % (k, v))
 
     a = H0/L0
     if not checks:

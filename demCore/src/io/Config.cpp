@@ -63,19 +63,22 @@ const std::vector<ConfigKey>& configKeys()
         {"run", "seed", &P::seed, 0, 4.6e18, false, false, "", "", "random seed of the preparation (diameters, insertion)"},
         {"run", "logInterval", &P::logInterval, 0, inf, true, true, "", "wall s", "time between log lines when not on a terminal"},
         {"run", "vtkInterval", &P::vtkInterval, 0, inf, false, true, "", "s", "time between VTK files for ParaView; 0: none"},
-        {"geometry", "type", &P::geometry, 0, 0, false, false, "splitBottom|periodicBox", "", "the split-bottom ring shear cell (wedge) or a periodic box"},
+        {"geometry", "type", &P::geometry, 0, 0, false, false, "splitBottom|periodicBox|collapse", "", "the split-bottom ring shear cell (wedge), a periodic box, or the column-collapse slab"},
         {"geometry", "innerRadius", &P::innerRadius, 0, inf, false, true, "", "m", "R_i, fixed inner cylinder"},
         {"geometry", "outerRadius", &P::outerRadius, 0, inf, true, true, "", "m", "R_o, rotating outer cylinder"},
         {"geometry", "splitRadius", &P::splitRadius, 0, inf, true, true, "", "m", "R_s, the bottom rotates where r > R_s"},
         {"geometry", "wedgeAngle", &P::wedgeAngle, 0, 360, true, false, "", "deg", "simulated wedge (rotational periodicity); must divide 360"},
         {"geometry", "rotationRate", &P::rotationRate, -100, 100, false, false, "", "rev/s", "Omega of the outer cylinder and outer bottom ring"},
-        {"geometry", "fillHeight", &P::fillHeight, 0, inf, true, true, "", "m", "height of the settled packing above z = 0 (wall layer included)"},
-        {"geometry", "walls", &P::walls, 0, 0, false, false, "rough|smooth", "", "rough: layers of fixed particles from the settled packing; smooth: geometric walls with wallFriction"},
+        {"geometry", "fillHeight", &P::fillHeight, 0, inf, true, true, "", "m", "height of the settled packing above z = 0 (wall layer included; collapse: the column H0, bed included)"},
+        {"geometry", "walls", &P::walls, 0, 0, false, false, "rough|smooth", "", "rough: layers of fixed particles from the settled packing (collapse: a bed of fixed particles on the floor); smooth: geometric walls with wallFriction"},
         {"geometry", "wallLayerThickness", &P::wallLayerThickness, 0.5, 5, false, false, "", "mean diameters", "particles whose centre is this close to a backing wall are fixed (rough walls)"},
         {"geometry", "wallFriction", &P::wallFriction, 0, 10, false, false, "", "", "sliding friction of the smooth (backing) walls"},
         {"geometry", "boxLengthX", &P::boxLengthX, 0, inf, true, true, "", "m", "periodic box: length in x"},
         {"geometry", "boxLengthY", &P::boxLengthY, 0, inf, true, true, "", "m", "periodic box: length in y"},
         {"geometry", "boxBottomWall", &P::boxBottomWall, 0, 0, false, false, "", "", "periodic box: flat wall at z = 0 (else periodic in z, height fillHeight)"},
+        {"geometry", "columnLength", &P::columnLength, 0, inf, true, true, "", "m", "collapse: L0, the column's length behind the gate (x = L0, removed at t = 0)"},
+        {"geometry", "slabLength", &P::slabLength, 0, inf, true, true, "", "m", "collapse: length of the slab (end wall at x = slabLength)"},
+        {"geometry", "slabDepth", &P::slabDepth, 0, inf, true, true, "", "m", "collapse: depth of the slab, periodic in y"},
         {"particles", "meanDiameter", &P::meanDiameter, 0, 1, true, true, "", "m", "mean of the uniform diameter distribution"},
         {"particles", "diameterRatio", &P::diameterRatio, 0, 1, true, false, "", "", "d_min/d_max"},
         {"particles", "density", &P::density, 0, inf, true, true, "", "kg/m^3", "particle density"},
@@ -232,6 +235,21 @@ void validate(const Parameters& p)
             fail("geometry.fillHeight", p.fillHeight, "must exceed three wall layers, > " + number(3.0*p.wallLayerThickness*p.meanDiameter) + " m");
         if (!(p.outerRadius - p.innerRadius > 4.0*p.maxDiameter()))
             fail("geometry.outerRadius", p.outerRadius, "must exceed geometry.innerRadius by 4 d_max = " + number(4.0*p.maxDiameter()) + " m");
+    }
+    else if (p.geometry == "collapse")
+    {
+        const double dmax = p.maxDiameter();
+        if (!(p.columnLength > 4.0*dmax))
+            fail("geometry.columnLength", p.columnLength, "must exceed 4 d_max = " + number(4.0*dmax) + " m");
+        if (!(p.slabLength > p.columnLength + 4.0*dmax))
+            fail("geometry.slabLength", p.slabLength, "must exceed geometry.columnLength + 4 d_max = "
+                 + number(p.columnLength + 4.0*dmax) + " m (room for the flow)");
+        if (!(p.slabDepth > 3.0*dmax))
+            fail("geometry.slabDepth", p.slabDepth, "must exceed 3 d_max = " + number(3.0*dmax)
+                 + " m (the y period must hold two neighbour ranges)");
+        if (!(p.fillHeight > 3.0*p.meanDiameter))
+            fail("geometry.fillHeight", p.fillHeight, "must exceed 3 mean diameters = "
+                 + number(3.0*p.meanDiameter) + " m (the bed and a column above it)");
     }
     else
     {

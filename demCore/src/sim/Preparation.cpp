@@ -1,5 +1,6 @@
 #include "demcore/sim/Preparation.hpp"
 #include "demcore/core/Error.hpp"
+#include "demcore/geometry/CollapseSlab.hpp"
 #include "demcore/io/Hdf5.hpp"
 #include "demcore/sim/Setup.hpp"
 #include <chrono>
@@ -75,7 +76,17 @@ ParticleSet insertParticles(const Parameters& p)
     const double a = 1.05*dmax;
     Vec3 lo, hi;
     domain->bounds(p.fillHeight, lo, hi);
-    const bool box = p.geometry != "splitBottom";
+    const bool box = p.geometry == "periodicBox";
+    // the collapse's rough bed: fixed spheres on the floor, the column's
+    // lattice above them
+    double zStart = 0.5*a;
+    if (p.geometry == "collapse" && p.walls == "rough")
+    {
+        const auto& slab = dynamic_cast<const CollapseSlab&>(*domain);
+        for (const auto& b : slab.roughBed(dmin, dmax, 0.5, rng()))
+            s.add(b.x, b.radius, p.density, FixedAtRest);
+        zStart += dmax;
+    }
     // lattice counts; in a periodic box the spacing fills the length exactly
     const long nx = box ? long(std::floor((hi.x - lo.x)/a)) : long((hi.x - lo.x)/a) + 1;
     const long ny = box ? long(std::floor((hi.y - lo.y)/a)) : long((hi.y - lo.y)/a) + 1;
@@ -83,13 +94,14 @@ ParticleSet insertParticles(const Parameters& p)
     const bool periodicZ = box && !p.boxBottomWall;
     const double zTop = periodicZ ? p.fillHeight : 1e300;
     std::size_t layer = 0;
-    for (double z = 0.5*a; s.size() < n; z += a, ++layer)
+    const std::size_t nBed = s.size();
+    for (double z = zStart; s.size() < n + nBed; z += a, ++layer)
     {
         if (z > zTop - 0.5*a)
             throw SetupError("preparation: " + std::to_string(n) + " particles do not fit into the periodic box");
         if (layer > 100000) throw SetupError("preparation: cannot place the particles (domain too small?)");
-        for (long iy = 0; iy < ny && s.size() < n; ++iy)
-            for (long ix = 0; ix < nx && s.size() < n; ++ix)
+        for (long iy = 0; iy < ny && s.size() < n + nBed; ++iy)
+            for (long ix = 0; ix < nx && s.size() < n + nBed; ++ix)
             {
                 const Vec3 x{lo.x + (ix + 0.5)*ax, lo.y + (iy + 0.5)*ay, z};
                 if (!box && !domain->insideWithMargin(x, 0.5*a)) continue;
@@ -118,7 +130,7 @@ ParticleSet preparePacking(const Parameters& p, PreparationReport& r, const LogF
         r.settleTime = settle(sys, p, ok1, log);
         s = sys.particles();
     }
-    if (p.count == 0 && !(p.geometry != "splitBottom" && !p.boxBottomWall))
+    if (p.count == 0 && !(p.geometry == "periodicBox" && !p.boxBottomWall))
     {
         std::vector<bool> keep(s.size());
         std::size_t removed = 0;

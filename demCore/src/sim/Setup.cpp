@@ -1,4 +1,5 @@
 #include "demcore/sim/Setup.hpp"
+#include "demcore/geometry/CollapseSlab.hpp"
 #include "demcore/geometry/PeriodicBox.hpp"
 #include "demcore/geometry/SplitBottomWedge.hpp"
 #include "demcore/core/Error.hpp"
@@ -19,6 +20,8 @@ std::shared_ptr<Domain> makeDomain(const Parameters& p, bool still)
         return std::make_shared<SplitBottomWedge>(p.innerRadius, p.outerRadius, p.splitRadius,
                                                   p.wedgeAngle*M_PI/180.0,
                                                   still ? 0.0 : rotationRateRad(p));
+    if (p.geometry == "collapse") // the gate stands while the column settles
+        return std::make_shared<CollapseSlab>(p.slabLength, p.slabDepth, p.columnLength, still);
     const double lz = p.boxBottomWall ? 1.0 : p.fillHeight;
     return std::make_shared<PeriodicBox>(Vec3{p.boxLengthX, p.boxLengthY, lz}, p.boxBottomWall);
 }

@@ -2,7 +2,10 @@
 // Wall: a smooth geometric wall, axisymmetric about z or a horizontal plane:
 //   BottomPlane    z = position, particles above it,
 //   InnerCylinder  r = position, particles outside it (r > R),
-//   OuterCylinder  r = position, particles inside it (r < R).
+//   OuterCylinder  r = position, particles inside it (r < R),
+//   PlaneLowX      x = position, particles beyond it (x > position),
+//   PlaneHighX     x = position, particles before it (x < position)
+//                  (the back wall, gate and end wall of the collapse slab).
 // The wall surface moves rigidly with the rotation rate about z (rad/s),
 // a bottom plane only where r > splitRadius (split-bottom cell).
 #include "demcore/core/Vec3.hpp"
@@ -15,7 +18,7 @@ namespace demcore
 class Wall
 {
 public:
-    enum Type { BottomPlane, InnerCylinder, OuterCylinder };
+    enum Type { BottomPlane, InnerCylinder, OuterCylinder, PlaneLowX, PlaneHighX };
 
     Wall(std::string name, Type type, double position, double rotationRate = 0.0,
          double splitRadius = 0.0)
@@ -33,6 +36,8 @@ public:
     double distance(const Vec3& x, Vec3& n) const
     {
         if (type_ == BottomPlane) { n = {0, 0, 1}; return x.z - pos_; }
+        if (type_ == PlaneLowX) { n = {1, 0, 0}; return x.x - pos_; }
+        if (type_ == PlaneHighX) { n = {-1, 0, 0}; return pos_ - x.x; }
         const double r = std::sqrt(x.x*x.x + x.y*x.y);
         const Vec3 er = r > 0.0 ? Vec3{x.x/r, x.y/r, 0.0} : Vec3{1, 0, 0};
         if (type_ == InnerCylinder) { n = er; return r - pos_; }

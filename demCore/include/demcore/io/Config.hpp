@@ -42,6 +42,9 @@ struct Parameters
     double boxLengthX = 0.05;
     double boxLengthY = 0.05;
     bool boxBottomWall = true;
+    double columnLength = 0.08;
+    double slabLength = 0.4;
+    double slabDepth = 0.01;
     // [particles]
     double meanDiameter = 2.2e-3;
     double diameterRatio = 0.5;

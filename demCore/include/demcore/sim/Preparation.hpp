@@ -12,6 +12,10 @@
 //  4. rough walls: particles whose centre lies within wallLayerThickness
 //     mean diameters of a backing wall (inner and outer cylinder, bottom)
 //     become fixed: kind 2 (moving with Omega) where r > R_s, kind 1 else.
+// The collapse slab (geometry.type = "collapse"): before step 1 its rough
+// bed (CollapseSlab::roughBed, kind 1) is placed on the floor and the
+// lattice starts above it; steps 1-3 fill the column behind the closed gate
+// (x <= columnLength); step 4 does not apply. The run's domain has no gate.
 // The packing file (HDF5) keeps positions, radii and kinds, with the keys
 // that made it; it can be reused by runs that share those keys.
 #include "demcore/io/Config.hpp"

@@ -9,7 +9,7 @@
 namespace demcore
 {
 
-//- The domain; `still` = no rotation (preparation)
+//- The domain; `still` = the preparation's: no rotation, the collapse's gate closed
 std::shared_ptr<Domain> makeDomain(const Parameters& p, bool still);
 //- The particle-particle law; normalDissipation < 0: the configured gamma_o
 ContactLaw makeContactLaw(const Parameters& p, double normalDissipation = -1.0);

@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Unit test of bin/demCollapse.py against hand computations (no DEM run):
+
+1. slab_volumes: a sphere cut at its centre gives two halves of 2/3 pi r^3;
+   cut at u from its centre, the cap pi (r - u)^2 (2 r + u)/3; far planes
+   give the whole sphere.
+2. analyse on a synthetic snapshots.h5: a simple cubic column of n_x x n_y x
+   n_z spheres of diameter d (spacing d, so phi = pi/6 exactly in the
+   interior region, whose bounds fall on lattice planes), L0 = n_x d, the
+   slab depth n_y d: H0 = n_z d, area A0 = L0 H0; front at t = 0 (bins of
+   d): (n_x - 1/2) d + d (1 - 1/n_z) (linear between the last full bin,
+   h = H0, and the first empty one, down to h = d); fixed (kind 1)
+   particles ignored. At t = 1 the spheres lie in h = d pi/6/(pi/6) = d per bin: h(x) = d, h < d nowhere inside:
+   the front is the last full bin's centre + the linear part to 0.
+Exit 1 on a failure.
+"""
+import math
+import os
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(TOP, "bin"))
+import demCollapse  # noqa: E402
+
+failures = 0
+
+
+def check(ok, text):
+    global failures
+    failures += 0 if ok else 1
+    print("%s %s" % ("PASS" if ok else "FAIL", text))
+
+
+def close(a, b, tol=1e-9):
+    return abs(a - b) <= tol*max(1.0, abs(b))
+
+
+# 1. slicing
+r = 1.3
+x = np.array([0.4])
+rr = np.array([r])
+halves = demCollapse.slab_volumes(x, rr, np.array([-5, 0.4, 5]))
+check(close(halves[0], 2/3*math.pi*r**3) and close(halves[1], 2/3*math.pi*r**3),
+      "a sphere cut at its centre: two halves of 2/3 pi r^3")
+u = 0.5
+cap = demCollapse.slab_volumes(x, rr, np.array([0.4 + u, 10]))[0]
+check(close(cap, math.pi*(r - u)**2*(2*r + u)/3),
+      "a cap beyond u = 0.5 r-units: pi (r - u)^2 (2 r + u)/3 = %.6g"
+      % (math.pi*(r - u)**2*(2*r + u)/3))
+whole = demCollapse.slab_volumes(x, rr, np.linspace(-3, 3, 7)).sum()
+check(close(whole, 4/3*math.pi*r**3), "bins over the sphere sum to 4/3 pi r^3")
+
+# 2. a synthetic run
+d, nx, ny, nz = 2e-3, 12, 4, 10
+L0, W, LX = nx*d, ny*d, 100*d
+grid = np.array([[(i + 0.5)*d, (j + 0.5)*d, (k + 0.5)*d]
+                 for k in range(nz) for j in range(ny) for i in range(nx)])
+n = len(grid)
+bed = np.array([[(i + 0.5)*d, 0.5*d, -0.5*d] for i in range(10)])
+pos0 = np.vstack([grid, bed])
+# t = 1: two layers of spheres, nx nz/2 per row: length nx nz d/2
+layer = np.array([[(i + 0.5)*d, (j + 0.5)*d, (k + 0.5)*d] for k in range(2)
+                  for j in range(ny) for i in range(nx*nz//2)])
+pos1 = np.vstack([layer, bed])
+kind = np.array([0]*n + [1]*len(bed), dtype=np.int8)
+radius = np.full(len(kind), 0.5*d)
+mass = 2000*math.pi/6*d**3*np.ones(len(kind))
+with tempfile.TemporaryDirectory() as tmp:
+    with h5py.File(os.path.join(tmp, "snapshots.h5"), "w") as f:
+        par = f.create_group("parameters")
+        par.attrs["geometry.type"] = "collapse"
+        par.attrs["geometry.columnLength"] = L0
+        par.attrs["geometry.slabLength"] = LX
+        par.attrs["geometry.slabDepth"] = W
+        par.attrs["particles.meanDiameter"] = d
+        par.attrs["particles.density"] = 2000.0
+        par.attrs["physics.gravity"] = 9.81
+        f["particles/kind"] = kind
+        f["particles/radius"] = radius
+        f["particles/mass"] = mass
+        for k, (t, p) in enumerate(((0.0, pos0), (1.0, pos1))):
+            g = f.create_group("snapshots/%08d" % k)
+            g.attrs["time"] = t
+            g["position"] = p
+            v = np.zeros_like(p)
+            v[0, 0] = 0.3 if k == 1 else 0.0
+            g["velocity"] = v
+    s, out = demCollapse.analyse(tmp, os.path.join(tmp, "out"), d)
+    check(close(s["packingFraction"], math.pi/6),
+          "packing fraction of the simple cubic interior: pi/6 (%.6f)"
+          % s["packingFraction"])
+    check(close(s["H0"], nz*d), "H0 = A0/L0 = n_z d = %g m (%g)"
+          % (nz*d, s["H0"]))
+    check(close(s["aspectRatio"], nz/nx), "a = n_z/n_x")
+    front0 = demCollapse.continuum_check().front_position
+    rows = list(open(os.path.join(out, "front.csv")))
+    f0 = float(rows[1].split(",")[1])
+    expect0 = (nx - 0.5)*d + d*(1 - 1/nz)
+    check(close(f0, expect0), "front at t = 0: (n_x - 1/2) d + d (1 - 1/n_z)"
+          " = %.6g m (%.6g)" % (expect0, f0))
+    # t = 1: h = 2 d in every bin of the two layers, 0 beyond: the front
+    # lies half way from the last full bin's centre to the next one's
+    expect1 = (nx*nz/2 - 0.5)*d + 0.5*d
+    check(close(s["finalFront"], expect1, 1e-6),
+          "front of the two-layer deposit: n_x n_z d/2 = %.6g m (%.6g)"
+          % (expect1, s["finalFront"]))
+    check(close(s["finalHeight"], 2*d), "final height of two layers: 2 d")
+    check(abs(s["areaChange"]) < 1e-12, "area kept: %.2e" % s["areaChange"])
+    check(close(s["maxSpeedEnd"], 0.3), "max speed of the free particles")
+    check(s["cells"] == n, "the bed (kind 1) is not counted: %d" % s["cells"])
+    ke = float(rows[2].split(",")[3])
+    check(close(ke, 0.5*mass[0]*0.09/W),
+          "kinetic energy per unit depth 1/2 m v^2/W")
+print("testDemCollapse: %d failure(s)" % failures)
+sys.exit(1 if failures else 0)
