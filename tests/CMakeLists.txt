@@ -43,3 +43,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/cases/CMakeLists.txt)
     add_subdirectory(cases)
 endif()
+
+# DEM against continuum on flows the rheology was not fitted to (issue 14:
+# bin/transferComparison and its DEM outputs)
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/transfer/CMakeLists.txt)
+    add_subdirectory(transfer)
+endif()

@@ -1,0 +1,17 @@
+# bin/demCollapse.py against hand computations (no DEM run, about 1 s)
+add_test(NAME transfer.demCollapseOutputs
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/testDemCollapse.py)
+set_tests_properties(transfer.demCollapseOutputs PROPERTIES
+    LABELS transfer TIMEOUT 60)
+# bin/transferComparison --short: a = 0.5 at half size, DEM and continuum
+add_test(NAME transfer.collapseShort
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
+            ${CMAKE_CURRENT_BINARY_DIR}/short --short)
+set_tests_properties(transfer.collapseShort PROPERTIES
+    LABELS transfer TIMEOUT 1200 PROCESSORS 2)
+# the full comparison (a = 0.5 and 2, 2.5 mm cells) with its acceptance
+add_test(NAME transfer.collapse
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
+            ${CMAKE_CURRENT_BINARY_DIR}/full --acceptance)
+set_tests_properties(transfer.collapse PROPERTIES
+    LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
