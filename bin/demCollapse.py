@@ -27,13 +27,18 @@ continuum column of height H0 and length L0 holds the same mass.
 Outputs in --out (default RUN/collapse):
   front.csv    time,front,height,kineticEnergy,maxSpeed,area (check.py's
                columns; kineticEnergy of the free particles per unit depth
-               [J/m], maxSpeed the largest particle speed [m/s])
+               [J/m]; maxSpeed [m/s] the largest speed of a free particle in
+               the dense material, with 2 or more contacts, as check.py's is
+               over the cells with alpha > 0.5: the few grains thrown ahead
+               that bounce on the bed (restitution about 0.9, mu_p 0.01) or
+               fly are not the deposit)
   profile.csv  x,h at the last snapshot
   summary.csv  quantity,value: aspectRatio, L0, H0, cellSize (the bin), cells
                (free particles), finalFront, runout, finalHeight,
                runoutRatio, heightRatio, finalHeightOverL0, stopTime,
                maxSpeedEnd, areaChange, packingFraction, slabDepth,
-               meanDiameter, particleDensity, bulkDensity, endTime
+               meanDiameter, particleDensity, bulkDensity, normalStiffness,
+               endTime, speedScale (sqrt(g H0))
 """
 import argparse
 import importlib.util
@@ -100,6 +105,7 @@ def analyse(run, out=None, bin_width=None):
         d = float(parameter(f, "particles.meanDiameter"))
         rho_p = float(parameter(f, "particles.density"))
         g = float(parameter(f, "physics.gravity"))
+        k_n = float(parameter(f, "contact.normalStiffness"))
         kind = f["particles/kind"][()]
         free = kind == 0
         r = f["particles/radius"][()][free]
@@ -108,8 +114,13 @@ def analyse(run, out=None, bin_width=None):
         snaps = []
         for name in names:
             s = f["snapshots"][name]
+            # contacts per particle (pairs and walls): the dense material
+            # has at least 2, a grain bouncing on the bed or flying 0 or 1
+            ci, cj = s["contact_i"][()], s["contact_j"][()]
+            count = np.bincount(ci, minlength=len(kind)) + np.bincount(
+                cj[cj >= 0], minlength=len(kind))
             snaps.append((float(s.attrs["time"]), s["position"][()][free],
-                          s["velocity"][()][free]))
+                          s["velocity"][()][free], count[free] >= 2))
     if len(snaps) < 2:
         raise RuntimeError("%s: %d snapshot(s); need the settled column and "
                            "later ones" % (path, len(snaps)))
@@ -121,13 +132,14 @@ def analyse(run, out=None, bin_width=None):
     # (per unit depth: the region spans the whole period W)
     phi = vol_in/(region*W)
     rows = []
-    for t, x, v in snaps:
+    for t, x, v, dense in snaps:
         h = slab_volumes(x[:, 0], r, edges)/(phi*W*dx)
         speed2 = (v**2).sum(axis=1)
         rows.append(dict(time=t, front=check.front_position(xc, h, d),
                          height=h.max(),
                          kineticEnergy=0.5*(m*speed2).sum()/W,
-                         maxSpeed=math.sqrt(speed2.max()),
+                         maxSpeed=math.sqrt(speed2[dense].max())
+                         if dense.any() else 0.0,
                          area=h.sum()*dx, h=h))
     A0 = rows[0]["area"]
     H0 = A0/L0
@@ -136,6 +148,7 @@ def analyse(run, out=None, bin_width=None):
                                      int(free.sum()))
     extra = dict(packingFraction=phi, slabDepth=W, meanDiameter=d,
                  particleDensity=rho_p, bulkDensity=phi*rho_p,
+                 normalStiffness=k_n,
                  endTime=rows[-1]["time"], speedScale=math.sqrt(g*H0))
     with open(os.path.join(out, "summary.csv"), "a") as fh:
         for k, val in extra.items():

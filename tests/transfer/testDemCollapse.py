@@ -80,6 +80,7 @@ with tempfile.TemporaryDirectory() as tmp:
         par.attrs["particles.meanDiameter"] = d
         par.attrs["particles.density"] = 2000.0
         par.attrs["physics.gravity"] = 9.81
+        par.attrs["contact.normalStiffness"] = 120.0
         f["particles/kind"] = kind
         f["particles/radius"] = radius
         f["particles/mass"] = mass
@@ -89,7 +90,11 @@ with tempfile.TemporaryDirectory() as tmp:
             g["position"] = p
             v = np.zeros_like(p)
             v[0, 0] = 0.3 if k == 1 else 0.0
+            v[7, 2] = 2.0 if k == 1 else 0.0   # flying: no contact
             g["velocity"] = v
+            # particle 0 touches two others (contacts of the dense material)
+            g["contact_i"] = np.array([0, 0, 5], dtype=np.int32)
+            g["contact_j"] = np.array([1, -1, 6], dtype=np.int32)
     s, out = demCollapse.analyse(tmp, os.path.join(tmp, "out"), d)
     check(close(s["packingFraction"], math.pi/6),
           "packing fraction of the simple cubic interior: pi/6 (%.6f)"
@@ -111,10 +116,11 @@ with tempfile.TemporaryDirectory() as tmp:
           % (expect1, s["finalFront"]))
     check(close(s["finalHeight"], 2*d), "final height of two layers: 2 d")
     check(abs(s["areaChange"]) < 1e-12, "area kept: %.2e" % s["areaChange"])
-    check(close(s["maxSpeedEnd"], 0.3), "max speed of the free particles")
+    check(close(s["maxSpeedEnd"], 0.3), "max speed of the free particles"
+          " with 2 contacts (particle 0: one pair and one wall)")
     check(s["cells"] == n, "the bed (kind 1) is not counted: %d" % s["cells"])
     ke = float(rows[2].split(",")[3])
-    check(close(ke, 0.5*mass[0]*0.09/W),
+    check(close(ke, 0.5*mass[0]*(0.09 + 4.0)/W),
           "kinetic energy per unit depth 1/2 m v^2/W")
 print("testDemCollapse: %d failure(s)" % failures)
 sys.exit(1 if failures else 0)
