@@ -179,7 +179,7 @@ TEST(CollapseSlab, ColumnFilledBehindTheGateSpreadsOnceItIsGone)
 
     // without the gate the column falls: after 0.2 s grains lie beyond
     // L0 + 2 d (free fall over one d takes 0.02 s), none left the slab
-    // (walls at x = 0 and x = slabLength, the floor) or went through the bed
+    // through its walls at x = 0 and x = slabLength or through the floor
     {
         System sys = makeSystem(s, p, false);
         sys.initialise();
@@ -193,8 +193,7 @@ TEST(CollapseSlab, ColumnFilledBehindTheGateSpreadsOnceItIsGone)
             front = std::max(front, x.x);
             EXPECT_GT(x.x, 0.0);
             EXPECT_LT(x.x, p.slabLength);
-            EXPECT_GT(x.z, 0.0);
-            EXPECT_LT(x.z, p.fillHeight + 1e-3);
+            EXPECT_GT(x.z, 0.0); // (upwards a grain may bounce: e is about 0.9)
         }
         EXPECT_GT(front, p.columnLength + 2.0*p.meanDiameter);
     }
