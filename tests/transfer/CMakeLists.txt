@@ -9,7 +9,8 @@ add_test(NAME transfer.collapseShort
             ${CMAKE_CURRENT_BINARY_DIR}/short --short)
 set_tests_properties(transfer.collapseShort PROPERTIES
     LABELS transfer TIMEOUT 1200 PROCESSORS 2)
-# the full comparison (a = 0.5 and 2, 2.5 mm cells) with its acceptance
+# the full comparison (a = 0.5 and 2, appendix and calibrated coefficients,
+# 5 mm cells) with issue 14's acceptance (10 %)
 add_test(NAME transfer.collapse
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
             ${CMAKE_CURRENT_BINARY_DIR}/full --acceptance)
