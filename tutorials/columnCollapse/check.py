@@ -226,7 +226,7 @@ def analyse(case, aspect, out, checks=True):
     print("column collapse a = %g: L0 = %g m, H0 = %g m, %d cells of %g m"
           % (a, L0, H0, n, dx))
     print("  t_end = %g s, stop (KE < 1%% of its maximum) at t = %g s"
-          % (end["time"], stop))
+          % (end["time"], summary["stopTime"]))
     verdict(abs(summary["areaChange"]) < 1e-3,
             "mass: area change %.2e (limit 1e-3)" % summary["areaChange"])
     v_scale = math.sqrt(G*H0)
