@@ -34,6 +34,9 @@ file(GLOB_RECURSE DEMCORE_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/integrate/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*.cpp)
+# the HDF5 layer is its own library, shared with the calibration
+list(FILTER DEMCORE_ENGINE_SOURCES EXCLUDE REGEX "/src/io/Hdf5(File)?\\.cpp$")
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/demcoreHdf5.cmake)
 add_library(demCoreEngine STATIC ${DEMCORE_ENGINE_SOURCES})
 add_library(demcore::engine ALIAS demCoreEngine)
 target_include_directories(demCoreEngine
@@ -44,7 +47,7 @@ target_compile_definitions(demCoreEngine
     PUBLIC ${HDF5_C_DEFINITIONS}
     PUBLIC DEMCORE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demCoreEngine
-    PUBLIC granular::rheologyCore OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
+    PUBLIC granular::rheologyCore demcore::hdf5 OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
 # The pair kernel (include/demcore/sim/PairKernel.hpp) is written to be
 # vectorised: no errno from sqrt and no trapping floating point let GCC turn
 # its selects into masked SIMD code (neither changes a result: IEEE rounding
@@ -54,7 +57,7 @@ if(DEMCORE_NATIVE)
     target_compile_options(demCoreEngine PUBLIC -march=native)
     # GCC 12 tunes an AVX-512 AMD EPYC as znver3: 128-bit vectors preferred and
     # gathers emulated. Full-width vectors and hardware gathers are faster for
-    # the pair kernel (demCore/README.md, "Benchmark"); only where accepted.
+    # the pair kernel (demCore/docs/performance.md, "Vector width"); only where accepted.
     include(CheckCXXCompilerFlag)
     check_cxx_compiler_flag(-mprefer-vector-width=512 DEMCORE_HAS_VECTOR_WIDTH)
     check_cxx_compiler_flag(-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather DEMCORE_HAS_TUNE_GATHER)

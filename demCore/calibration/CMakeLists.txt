@@ -26,6 +26,8 @@ if(NOT TARGET granular::rheologyCore)
     add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/../../src/rheologyCore
                      ${CMAKE_CURRENT_BINARY_DIR}/rheologyCore)
 endif()
+# demCore's HDF5 layer (engine and calibration alike; defined once)
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/demcoreHdf5.cmake)
 
 # The Python of the plot scripts: -DDEMCORE_PYTHON=..., else the first of
 # python3 on PATH and /usr/bin/python3 that imports numpy, h5py and
@@ -70,26 +72,37 @@ install(DIRECTORY ${CMAKE_CURRENT_LIST_DIR}/../cases/
 install(DIRECTORY ${CMAKE_CURRENT_LIST_DIR}/scripts/
         DESTINATION share/demCore/scripts USE_SOURCE_PERMISSIONS)
 
+# The library, grouped by stage: cg/ (coarse-graining: window, grid,
+# accumulate, derive; the kernel, steady state, time-series statistics),
+# fit/ (Levenberg-Marquardt, the rheology fit and its protocols, the errors,
+# the shear band), campaign/ (campaign files, runs, schedulers, the install
+# layout), io/ (snapshot reading, cg/fit/dictionary/ParaView/table files;
+# HDF5 through the engine's one layer, demcore::hdf5). The command-line
+# front end (calibrationCommands.cpp) only parses and calls.
 add_library(demCoreCalibration STATIC
-    hdf5File.cpp
-    snapshotFile.cpp
-    cgKernel.cpp
-    coarseGraining.cpp
-    cgOutput.cpp
-    levenbergMarquardt.cpp
-    timeSeries.cpp
-    rheologyFit.cpp
-    uncertainty.cpp
-    steadyState.cpp
-    paperProtocol.cpp
-    shearBandFit.cpp
-    fitOutput.cpp
-    coefficientDictionary.cpp
-    campaign.cpp
-    slurmScript.cpp
+    cg/cgKernel.cpp
+    cg/cgWindow.cpp
+    cg/cgGrid.cpp
+    cg/cgAccumulate.cpp
+    cg/cgDerive.cpp
+    cg/coarseGraining.cpp
+    cg/steadyState.cpp
+    cg/timeSeries.cpp
+    fit/levenbergMarquardt.cpp
+    fit/rheologyFit.cpp
+    fit/uncertainty.cpp
+    fit/paperProtocol.cpp
+    fit/shearBandFit.cpp
+    campaign/campaign.cpp
+    campaign/slurmScript.cpp
+    campaign/installLayout.cpp
+    io/snapshotFile.cpp
+    io/cgOutput.cpp
+    io/fitOutput.cpp
+    io/coefficientDictionary.cpp
+    io/paraviewOutput.cpp
+    io/profileTable.cpp
     calibrationCommands.cpp
-    installLayout.cpp
-    paraviewOutput.cpp
 )
 add_library(demcore::calibration ALIAS demCoreCalibration)
 add_dependencies(demCoreCalibration demCoreShare)
@@ -109,7 +122,7 @@ target_compile_definitions(demCoreCalibration
 target_compile_options(demCoreCalibration PRIVATE
     -Wall -Wextra -Wold-style-cast)
 target_link_libraries(demCoreCalibration PUBLIC
-    granular::rheologyCore Eigen3::Eigen ${HDF5_C_LIBRARIES}
+    granular::rheologyCore demcore::hdf5 Eigen3::Eigen ${HDF5_C_LIBRARIES}
     toml11::toml11 CLI11::CLI11)
 
 # The calibration commands as a program of their own (used by the tests;

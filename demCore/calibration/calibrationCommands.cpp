@@ -1,20 +1,20 @@
 #include "calibrationCommands.hpp"
 #include "demcore/core/Error.hpp"
 
-#include "campaign.hpp"
-#include "cgOutput.hpp"
-#include "coarseGraining.hpp"
-#include "coefficientDictionary.hpp"
-#include "fitOutput.hpp"
-#include "paraviewOutput.hpp"
-#include "installLayout.hpp"
-#include "paperProtocol.hpp"
-#include "rheologyFit.hpp"
-#include "shearBandFit.hpp"
-#include "slurmScript.hpp"
+#include "campaign/campaign.hpp"
+#include "io/cgOutput.hpp"
+#include "cg/coarseGraining.hpp"
+#include "io/coefficientDictionary.hpp"
+#include "io/fitOutput.hpp"
+#include "io/paraviewOutput.hpp"
+#include "io/profileTable.hpp"
+#include "campaign/installLayout.hpp"
+#include "fit/paperProtocol.hpp"
+#include "fit/rheologyFit.hpp"
+#include "fit/shearBandFit.hpp"
+#include "campaign/slurmScript.hpp"
 
 
-#include <algorithm>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -115,37 +115,6 @@ void requireFinite(CLI::App* app, std::initializer_list<const char*> names)
     for (const char* name : names)
     {
         app->get_option(name)->check(finiteNumber);
-    }
-}
-
-//- cg bins a split-bottom cell in (r, z) around its axis: refuse what it
-//  would bin wrongly without a word (a periodic box has no axis; a wedge
-//  angle other than the run's scales every density and stress)
-void checkCgApplies(const SnapshotFile& file, double wedgeDeg)
-{
-    const std::string type = file.stringParameter("geometry.type");
-    if (type == "periodicBox")
-    {
-        throw std::runtime_error
-        (
-            "snapshot file '" + file.path() + "': the run is a periodic box "
-            "(geometry.type = \"periodicBox\"); cg coarse-grains the "
-            "split-bottom cell in (r, z) around its axis, and a box has no "
-            "axis (--exclude-r/-z, --wedge-angle do not apply); nothing written"
-        );
-    }
-    double runWedge = 0;
-    if (!std::isnan(wedgeDeg)
-     && file.parameter({"geometry.wedgeAngle"}, runWedge)
-     && std::fabs(runWedge - wedgeDeg) > 1e-9*std::max(1.0, runWedge))
-    {
-        std::ostringstream os;
-        os  << "--wedge-angle " << wedgeDeg << " differs from the run's "
-            << "geometry.wedgeAngle = " << runWedge << " deg (in '"
-            << file.path() << "'): every density and stress would be "
-            << runWedge/wedgeDeg << " times wrong; omit --wedge-angle (it is "
-            << "for snapshot files without the parameter); nothing written";
-        throw std::runtime_error(os.str());
     }
 }
 
@@ -278,20 +247,14 @@ void addCg(CLI::App& app)
             {
                 const std::string snap =
                     fileOrInFolder(run, "snapshots.h5", " (not a run folder)");
-                const SnapshotFile file(snap);
-                checkCgApplies(file, o->wedgeDeg);
-                const CgResult res = coarseGrain(file, s);
                 const fs::path out = o->output.empty()
                     ? fs::path(snap).parent_path()/"cg.h5"
                     : fs::path(o->output);
-                writeCgH5(res, out.string());
-                if (!o->noCsv)
-                {
-                    fs::path csv = out;
-                    csv.replace_extension(".csv");
-                    writeCgCsv(res, csv.string());
-                }
-                const CgDecorrelation d = decorrelationTime(res);
+                const CgResult res = coarseGrainRun
+                (
+                    snap, s, out.string(), !o->noCsv, o->wedgeDeg
+                );
+                const CgDecorrelation& d = *res.decorrelation;
                 if (!res.steadyStateMessage.empty())
                     std::cout << "demCore cg: " << snap << ": "
                               << res.steadyStateMessage << "\n";
@@ -516,160 +479,6 @@ struct BandfitOptions
     double fillHeight = calibration::notSet;
 };
 
-//- The heights of a CSV table (columns r, z, omega): per z the (r, omega)
-//  points inside the analysis region, an erf fit each, then W(z)
-ShearBandAnalysis analyseProfileTable
-(
-    const std::string& path,
-    const BandfitOptions& o
-)
-{
-    std::ifstream is(path);
-    if (!is)
-    {
-        throw std::runtime_error("cannot open table '" + path + "'");
-    }
-    // CRLF line ends (a table saved on Windows) are accepted: the '\r' of
-    // every line is dropped; a cell must be a finite number (named if not)
-    auto chomp = [](std::string& l)
-    {
-        if (!l.empty() && l.back() == '\r') l.pop_back();
-    };
-    std::string header;
-    std::getline(is, header);
-    chomp(header);
-    std::vector<std::string> names;
-    {
-        std::stringstream ss(header);
-        std::string name;
-        while (std::getline(ss, name, ',')) names.push_back(name);
-    }
-    auto column = [&](const char* name)
-    {
-        for (std::size_t i = 0; i < names.size(); ++i)
-        {
-            if (names[i] == name) return i;
-        }
-        throw std::runtime_error
-        (
-            "table '" + path + "': no column '" + name + "' in the header '"
-          + header + "' (need r, z, omega)"
-        );
-    };
-    const std::size_t ir = column("r"), iz = column("z"), iw = column("omega");
-
-    // points grouped by height (z rounded to 1e-9 m)
-    std::map<long long, std::vector<std::pair<double, double>>> heights;
-    std::string line;
-    std::size_t lineNo = 1;
-    while (std::getline(is, line))
-    {
-        ++lineNo;
-        chomp(line);
-        if (line.empty()) continue;
-        std::vector<double> v;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ','))
-        {
-            const std::size_t col = v.size();
-            const std::string colName = col < names.size() ? names[col] : "#" + std::to_string(col + 1);
-            char* end = nullptr;
-            const double x = std::strtod(cell.c_str(), &end);
-            while (end && (*end == ' ' || *end == '\t')) ++end;
-            if (cell.empty() || end == cell.c_str() || *end != '\0' || !std::isfinite(x))
-            {
-                throw std::runtime_error
-                (
-                    "table '" + path + "' line " + std::to_string(lineNo) + ", column '"
-                  + colName + "': '" + cell + "' is not "
-                  + (end != cell.c_str() && *end == '\0' ? "finite" : "a number")
-                  + " (every cell must be a finite number)"
-                );
-            }
-            v.push_back(x);
-        }
-        if (v.size() != names.size())
-        {
-            throw std::runtime_error
-            (
-                "table '" + path + "' line " + std::to_string(lineNo) + ": "
-              + std::to_string(v.size()) + " values, the header has "
-              + std::to_string(names.size())
-            );
-        }
-        const double r = v[ir], z = v[iz];
-        const bool inR = o.exclR.empty() || (r >= o.exclR[0] && r <= o.exclR[1]);
-        const bool inZ = o.exclZ.empty() || (z >= o.exclZ[0] && z <= o.exclZ[1]);
-        if (inR && inZ)
-        {
-            heights[std::llround(z*1e9)].emplace_back(r, v[iw]);
-        }
-    }
-
-    ShearBandAnalysis out;
-    out.fillHeight = std::isnan(o.fillHeight) ? 0 : o.fillHeight;
-    std::size_t failed = 0;
-    for (auto& h : heights)
-    {
-        std::sort(h.second.begin(), h.second.end());
-        std::vector<double> r, w;
-        for (const auto& p : h.second)
-        {
-            r.push_back(p.first);
-            w.push_back(p.second);
-        }
-        const ErfProfileFit f = fitErfProfile(r, w);
-        if (!f.ok)
-        {
-            ++failed;
-            continue;
-        }
-        out.rows.push_back(shearBandRow(1e-9*static_cast<double>(h.first), f));
-    }
-    std::ostringstream msg;
-    if (failed > 0)
-    {
-        msg << failed << " height(s) without an erf fit; ";
-    }
-    if (out.fillHeight > 0)
-    {
-        fitWidthLaw(out, msg);
-    }
-    else
-    {
-        msg << "W(z) not fitted: give --fill-height; ";
-    }
-    out.message = msg.str();
-    return out;
-}
-
-//- The rows as CSV, and the width law in <stem>_width.csv beside it
-void writeBandfit(const ShearBandAnalysis& a, const std::string& path)
-{
-    std::ofstream os(path);
-    if (!os)
-    {
-        throw std::runtime_error("cannot write '" + path + "'");
-    }
-    os.precision(10);
-    os << "z,A,B,Rc,W,seA,seB,seRc,seW,nPoints\n";
-    for (const ShearBandRow& r : a.rows)
-    {
-        os << r.z << ',' << r.A << ',' << r.B << ',' << r.Rc << ',' << r.W
-           << ',' << r.seA << ',' << r.seB << ',' << r.seRc << ',' << r.seW
-           << ',' << r.nPoints << '\n';
-    }
-    const fs::path p(path);
-    const fs::path widthPath = p.parent_path()/(p.stem().string() + "_width.csv");
-    std::ofstream ws(widthPath.string());
-    ws.precision(10);
-    ws << "fillHeight,Wtop,seWtop,beta,seBeta,nPoints,fitted\n"
-       << a.fillHeight << ',' << a.Wtop << ',' << a.seWtop << ',' << a.beta
-       << ',' << a.seBeta << ',' << a.nWidthPoints << ','
-       << (a.widthFitted ? 1 : 0) << '\n';
-}
-
 void addBandfit(CLI::App& app)
 {
     auto o = std::make_shared<BandfitOptions>();
@@ -700,7 +509,9 @@ void addBandfit(CLI::App& app)
             ShearBandAnalysis a;
             if (fs::path(o->input).extension() == ".csv")
             {
-                a = analyseProfileTable(o->input, *o);
+                const ProfileTable t = readProfileTable(o->input);
+                a = analyseProfilePoints(t.r, t.z, t.omega, o->exclR, o->exclZ,
+                                         o->fillHeight);
             }
             else
             {
@@ -721,7 +532,7 @@ void addBandfit(CLI::App& app)
                 }
                 a = analyseShearBand(cg, granular::rheology::Coefficients());
             }
-            writeBandfit(a, o->output);
+            writeBandfitCsv(a, o->output);
             std::cout << "demCore bandfit: " << a.rows.size()
                       << " heights fitted";
             if (a.widthFitted)

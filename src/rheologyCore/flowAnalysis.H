@@ -9,6 +9,7 @@ Description
         eta* = K I^(alpha - 1)                                Eq. (flowbehavior)
         omega(r) = A + B erf((r - R_c) / W)                   Eq. (fit)
             omega = u_phi / (2 pi r Omega), Omega in rev/s
+                                        (normalisedAngularVelocity)
         gammaDot_max = sqrt(pi) R_c Omega / W                 Eq. (s_r_max)
         W(z) = W_top [1 - (1 - z/H)^2]^beta                   Eq. (width2)
 
@@ -50,6 +51,20 @@ inline double shearBandProfile
 )
 {
     return A + B*std::erf((r - Rc)/W);
+}
+
+//- The normalised angular velocity of Eq. (fit), omega = u_phi/(2 pi r Omega),
+//  from the angular velocity u_phi/r [rad/s] and the driving walls' rate
+//  Omega [rev/s]: 0 on the still walls, 1 on the turning ones. The one
+//  definition for the DEM (demCore's fit and shear-band analysis) and the
+//  continuum (shearBandProfile)
+inline double normalisedAngularVelocity
+(
+    double angularVelocity,
+    double OmegaRevPerSecond
+)
+{
+    return angularVelocity/(2*pi*OmegaRevPerSecond);
 }
 
 //- gammaDot_max = sqrt(pi) R_c Omega / W, Eq. (s_r_max); Omega [rev/s]

@@ -46,6 +46,8 @@ Usage
 #include "wedgeFvPatch.H"
 #include "emptyFvPatch.H"
 
+#include "flowAnalysis.H"
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 // Opening angle of the axisymmetric wedge [rad], from its two wedge patches
@@ -204,7 +206,7 @@ int main(int argc, char *argv[])
             const vector ePhi(-y/r, x/r, 0);
             const scalar uPhi = U[celli] & ePhi;
             os  << r << ',' << C[celli].z() << ',' << uPhi << ','
-                << uPhi/(constant::mathematical::twoPi*r*Omega);
+                << granular::rheology::normalisedAngularVelocity(uPhi/r, Omega);
             forAll(fields, fieldi)
             {
                 os  << ',' << fields[fieldi][celli];

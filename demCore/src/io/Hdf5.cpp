@@ -25,28 +25,19 @@ std::string nameOf(hid_t loc)
     throw IoError(std::string("HDF5: cannot ") + what + " '" + nameOf(loc) + "/" + name + "' in " + file);
 }
 
-struct Silence
-{
-    H5E_auto2_t f; void* d;
-    Silence() { H5Eget_auto2(H5E_DEFAULT, &f, &d); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-    ~Silence() { H5Eset_auto2(H5E_DEFAULT, f, d); }
-};
-
 template<class T>
 void writeRaw(hid_t loc, const std::string& name, hid_t type, const T* data, hsize_t n, hsize_t m)
 {
-    Silence s; // a failure is one IoError, not the library's stack of diagnostics
-    const hsize_t dims[2] = {n, m};
-    Handle space(H5Screate_simple(m == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    Handle ds(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-    if (ds.id() < 0) fail("create dataset", loc, name);
-    if (n > 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("write", loc, name);
+    Quiet s; // a failure is one IoError, not the library's stack of diagnostics
+    const std::vector<hsize_t> dims = m == 1 ? std::vector<hsize_t>{n} : std::vector<hsize_t>{n, m};
+    if (!writeDataset(loc, name, type, type, n > 0 ? data : nullptr, dims, false))
+        fail(exists(loc, name) ? "write" : "create dataset", loc, name);
 }
 
 template<class T>
 void readRaw(hid_t loc, const std::string& name, hid_t type, std::vector<T>& out, hsize_t m)
 {
-    Silence s;
+    Quiet s;
     Handle ds(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (ds.id() < 0) fail("open dataset", loc, name);
     Handle space(H5Dget_space(ds), H5Sclose);
@@ -56,18 +47,76 @@ void readRaw(hid_t loc, const std::string& name, hid_t type, std::vector<T>& out
     if ((m == 1 && rank != 1) || (m > 1 && (rank != 2 || dims[1] != m))) fail("read (wrong shape)", loc, name);
     // a damaged header can claim any size: the values must fit the bytes
     // stored (demCore writes contiguous datasets), else no allocation
-    Handle ftype(H5Dget_type(ds), H5Tclose);
-    const double need = double(dims[0])*double(m)*double(ftype.id() >= 0 ? H5Tget_size(ftype) : 0);
-    if (dims[0] > 0 && !(need > 0.0 && need <= double(H5Dget_storage_size(ds))))
+    if (dims[0] > 0 && !storageHolds(ds, double(dims[0])*double(m)))
         fail("read (the shape claims more values than the bytes stored: a corrupt file?)", loc, name);
     out.resize(dims[0]*m);
     if (dims[0] > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) fail("read", loc, name);
 }
 } // namespace
 
+Handle adopt(hid_t id)
+{
+    if (id < 0) return Handle();
+    switch (H5Iget_type(id))
+    {
+        case H5I_FILE: return Handle(id, H5Fclose);
+        case H5I_GROUP: return Handle(id, H5Gclose);
+        case H5I_DATASET: return Handle(id, H5Dclose);
+        case H5I_DATASPACE: return Handle(id, H5Sclose);
+        case H5I_DATATYPE: return Handle(id, H5Tclose);
+        case H5I_ATTR: return Handle(id, H5Aclose);
+        case H5I_GENPROP_LST: return Handle(id, H5Pclose);
+        default: return Handle(id, nullptr);
+    }
+}
+
+Quiet::Quiet()
+{
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+Quiet::~Quiet()
+{
+    H5Eset_auto2(H5E_DEFAULT, func_, data_);
+}
+
+bool storageHolds(hid_t ds, double nValues)
+{
+    Quiet q;
+    const Handle type = adopt(H5Dget_type(ds));
+    const std::size_t size = type.id() >= 0 ? H5Tget_size(type) : 0;
+    const Handle plist = adopt(H5Dget_create_plist(ds));
+    const H5D_layout_t layout = plist.id() >= 0 ? H5Pget_layout(plist) : H5D_LAYOUT_ERROR;
+    const double need = nValues*double(size);
+    if (size == 0) return false;
+    if (layout == H5D_CHUNKED)
+    {
+        hsize_t fileSize = 0;
+        const Handle file = adopt(H5Iget_file_id(ds));
+        if (file.id() >= 0) H5Fget_filesize(file, &fileSize);
+        return need <= 1000.0*double(fileSize);
+    }
+    return nValues == 0 || need <= double(H5Dget_storage_size(ds));
+}
+
+bool writeDataset(hid_t loc, const std::string& name, hid_t fileType, hid_t memType,
+                  const void* data, const std::vector<hsize_t>& dims, bool intermediateGroups)
+{
+    Quiet q;
+    const Handle space = adopt(H5Screate_simple(int(dims.size()), dims.data(), nullptr));
+    const Handle lcpl = adopt(intermediateGroups ? H5Pcreate(H5P_LINK_CREATE) : H5P_DEFAULT);
+    if (intermediateGroups) H5Pset_create_intermediate_group(lcpl, 1);
+    const Handle ds = adopt(H5Dcreate2(loc, name.c_str(), fileType, space,
+                                       intermediateGroups ? lcpl.id() : H5P_DEFAULT,
+                                       H5P_DEFAULT, H5P_DEFAULT));
+    if (ds.id() < 0) return false;
+    return !data || H5Dwrite(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+}
+
 Handle createFile(const std::string& path)
 {
-    Silence s;
+    Quiet s;
     Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (f.id() < 0) throw IoError("HDF5: cannot create " + path);
     return f;
@@ -85,7 +134,7 @@ Handle createMemoryFile(const std::string& name)
 
 void saveAtomically(hid_t f, const std::string& path)
 {
-    Silence quiet;
+    Quiet quiet;
     if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw IoError("HDF5: cannot flush the in-memory image of " + path);
     const ssize_t n = H5Fget_file_image(f, nullptr, 0);
     if (n <= 0) throw IoError("HDF5: cannot get the in-memory image of " + path);
@@ -122,7 +171,7 @@ void saveAtomically(hid_t f, const std::string& path)
 
 Handle openFile(const std::string& path, bool write)
 {
-    Silence s;
+    Quiet s;
     Handle f(H5Fopen(path.c_str(), write ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (f.id() < 0) throw IoError("HDF5: cannot open " + path);
     return f;
@@ -130,7 +179,7 @@ Handle openFile(const std::string& path, bool write)
 
 Handle createGroup(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (g.id() < 0) fail("create group", loc, name);
     return g;
@@ -138,7 +187,7 @@ Handle createGroup(hid_t loc, const std::string& name)
 
 Handle openGroup(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     Handle g(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose);
     if (g.id() < 0) fail("open group", loc, name);
     return g;
@@ -146,13 +195,13 @@ Handle openGroup(hid_t loc, const std::string& name)
 
 bool exists(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0;
 }
 
 void remove(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     if (H5Ldelete(loc, name.c_str(), H5P_DEFAULT) < 0) fail("delete", loc, name);
 }
 
@@ -200,7 +249,7 @@ void read(hid_t l, const std::string& n, std::vector<Vec3>& v)
 
 void attribute(hid_t loc, const std::string& name, double v)
 {
-    Silence s;
+    Quiet s;
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
     Handle a(H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (a.id() < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &v) < 0) fail("write attribute", loc, name);
@@ -208,7 +257,7 @@ void attribute(hid_t loc, const std::string& name, double v)
 
 void attribute(hid_t loc, const std::string& name, std::int64_t v)
 {
-    Silence s;
+    Quiet s;
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
     Handle a(H5Acreate2(loc, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (a.id() < 0 || H5Awrite(a, H5T_NATIVE_INT64, &v) < 0) fail("write attribute", loc, name);
@@ -216,7 +265,7 @@ void attribute(hid_t loc, const std::string& name, std::int64_t v)
 
 void attribute(hid_t loc, const std::string& name, const std::string& v)
 {
-    Silence s;
+    Quiet s;
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type, H5T_VARIABLE);
     H5Tset_cset(type, H5T_CSET_UTF8);
@@ -228,7 +277,7 @@ void attribute(hid_t loc, const std::string& name, const std::string& v)
 
 double readDouble(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
     double v = 0.0;
     if (a.id() < 0 || H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail("read attribute", loc, name);
@@ -237,7 +286,7 @@ double readDouble(hid_t loc, const std::string& name)
 
 std::int64_t readInt(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
     std::int64_t v = 0;
     if (a.id() < 0 || H5Aread(a, H5T_NATIVE_INT64, &v) < 0) fail("read attribute", loc, name);
@@ -246,7 +295,7 @@ std::int64_t readInt(hid_t loc, const std::string& name)
 
 std::string readString(hid_t loc, const std::string& name)
 {
-    Silence s;
+    Quiet s;
     Handle a(H5Aopen(loc, name.c_str(), H5P_DEFAULT), H5Aclose);
     if (a.id() < 0) fail("read attribute", loc, name);
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);

@@ -1,11 +1,14 @@
-# GoogleTest suites of demCore's calibration (coarse-graining, fitting,
-# dictionary, campaigns). Added by demCore/calibration/CMakeLists.txt.
+# GoogleTest suites of demCore's calibration, in folders like the library's
+# stages: cg/ (coarse-graining), fit/, campaign/ (campaigns, schedulers,
+# install), io/ (dictionary, files, commands); shared helpers here.
+# Added by demCore/calibration/CMakeLists.txt.
 include(GoogleTest)
 
 function(calibration_add_test name)
     cmake_parse_arguments(arg "" "LABEL" "SOURCES" ${ARGN})
     add_executable(${name} ${arg_SOURCES})
     target_compile_options(${name} PRIVATE -Wall -Wextra -Wold-style-cast)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_LIST_DIR})
     target_link_libraries(${name} PRIVATE demCoreCalibration
                           GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
@@ -24,39 +27,39 @@ function(calibration_add_test name)
         PROPERTIES LABELS "${label}" TIMEOUT 3600)
 endfunction()
 
-calibration_add_test(testCoarseGraining SOURCES testCoarseGraining.cpp)
-calibration_add_test(testRheologyFit SOURCES testRheologyFit.cpp)
-calibration_add_test(testTimeSeries SOURCES testTimeSeries.cpp)
-calibration_add_test(testUncertainty SOURCES testUncertainty.cpp)
-calibration_add_test(testReplicas SOURCES testReplicas.cpp)
-calibration_add_test(testSteadyState SOURCES testSteadyState.cpp)
-calibration_add_test(testPaperProtocol SOURCES testPaperProtocol.cpp)
-calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)
-calibration_add_test(testSlurmScript SOURCES testSlurmScript.cpp)
-calibration_add_test(testShearStress SOURCES testShearStress.cpp)
+calibration_add_test(testCoarseGraining SOURCES cg/testCoarseGraining.cpp)
+calibration_add_test(testRheologyFit SOURCES fit/testRheologyFit.cpp)
+calibration_add_test(testTimeSeries SOURCES cg/testTimeSeries.cpp)
+calibration_add_test(testUncertainty SOURCES fit/testUncertainty.cpp)
+calibration_add_test(testReplicas SOURCES fit/testReplicas.cpp)
+calibration_add_test(testSteadyState SOURCES cg/testSteadyState.cpp)
+calibration_add_test(testPaperProtocol SOURCES fit/testPaperProtocol.cpp)
+calibration_add_test(testDictionaryAndCommands SOURCES io/testDictionaryAndCommands.cpp)
+calibration_add_test(testSlurmScript SOURCES campaign/testSlurmScript.cpp)
+calibration_add_test(testShearStress SOURCES cg/testShearStress.cpp)
 
 # The smoke campaign needs the engine's program (inside demCore's build)
 if(TARGET demCore)
-    calibration_add_test(testSmokeCampaign SOURCES testSmokeCampaign.cpp
+    calibration_add_test(testSmokeCampaign SOURCES campaign/testSmokeCampaign.cpp
                          LABEL smoke)
     target_compile_definitions(testSmokeCampaign PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>")
     add_dependencies(testSmokeCampaign demCore)
     # the install into a prefix, moved, runs the smoke campaign
-    calibration_add_test(testInstall SOURCES testInstall.cpp LABEL smoke)
+    calibration_add_test(testInstall SOURCES campaign/testInstall.cpp LABEL smoke)
     target_compile_definitions(testInstall PRIVATE
         CMAKE_COMMAND_EXE="${CMAKE_COMMAND}"
         DEMCORE_BUILD_DIR="${CMAKE_BINARY_DIR}")
     add_dependencies(testInstall demCore)
     # three quick campaigns of different seeds: the errors hold (--full)
-    calibration_add_test(testReproducibility SOURCES testReproducibility.cpp
+    calibration_add_test(testReproducibility SOURCES campaign/testReproducibility.cpp
                          LABEL long)
     target_compile_definitions(testReproducibility PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>")
     add_dependencies(testReproducibility demCore)
     # a real single-node Slurm on localhost (localSlurm.sh: installs and
     # starts it, as root): only with ./Alltest --full
-    calibration_add_test(testSlurmCampaign SOURCES testSlurmCampaign.cpp
+    calibration_add_test(testSlurmCampaign SOURCES campaign/testSlurmCampaign.cpp
                          LABEL long)
     target_compile_definitions(testSlurmCampaign PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>")

@@ -14,9 +14,8 @@
 // calibrated for); a bridge needs a positive rupture distance.
 #include "demcore/contact/ContactKinematics.hpp"
 #include "demcore/contact/NormalSpringDashpot.hpp"
-#include "demcore/contact/RollingResistance.hpp"
+#include "demcore/contact/ResistanceTorque.hpp"
 #include "demcore/contact/TangentialCundallStrack.hpp"
-#include "demcore/contact/TorsionResistance.hpp"
 #include "demcore/contact/WillettBridge.hpp"
 #include <optional>
 #include <string>

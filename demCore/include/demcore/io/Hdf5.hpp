@@ -1,8 +1,13 @@
 #pragma once
-// Hdf5: a thin RAII layer over the HDF5 C API for the few things demCore
-// writes and reads: 1-D and N x 3 datasets of float64/int64/int32/int8,
-// string datasets, and scalar attributes. Errors throw IoError with the
-// file and object name.
+// Hdf5: demCore's one RAII layer over the HDF5 C API (library demcore::hdf5,
+// used by the engine and by the calibration commands): owned identifiers,
+// HDF5's own diagnostics silenced while a call runs (failures become one
+// exception each), the check that a dataset's stored bytes hold what its
+// header claims, one dataset writer. On top of these: the engine's files
+// (here: 1-D and N x 3 datasets of float64/int64/int32/int8, string
+// datasets, scalar attributes; errors throw IoError with the file and
+// object name) and Hdf5File.hpp (a whole file addressed by paths, for the
+// calibration; errors throw std::runtime_error).
 #include "demcore/core/Vec3.hpp"
 #include <hdf5.h>
 #include <cstdint>
@@ -30,6 +35,37 @@ private:
     hid_t id_ = -1;
     herr_t (*close_)(hid_t) = nullptr;
 };
+
+//- Own id, closed with the function its kind needs (file, group, dataset,
+//  dataspace, datatype, attribute, property list); an id < 0 stays invalid
+Handle adopt(hid_t id);
+
+//- While alive, HDF5 prints no diagnostics (every call is checked instead);
+//  the previous setting comes back afterwards
+class Quiet
+{
+public:
+    Quiet();
+    ~Quiet();
+    Quiet(const Quiet&) = delete;
+    Quiet& operator=(const Quiet&) = delete;
+private:
+    H5E_auto2_t func_;
+    void* data_;
+};
+
+//- Whether the bytes stored for dataset ds can hold nValues of its type
+//  (contiguous and compact data exactly; chunked, possibly compressed data
+//  within 1000 times the file's size). A damaged header (a flipped bit) can
+//  claim any shape: checked before a read allocates
+bool storageHolds(hid_t ds, double nValues);
+
+//- Create dataset name in loc (file type fileType, shape dims; with
+//  intermediateGroups, missing groups on its path too) and write data (memory
+//  type memType) unless it is empty; false on any failure (the caller names
+//  it)
+bool writeDataset(hid_t loc, const std::string& name, hid_t fileType, hid_t memType,
+                  const void* data, const std::vector<hsize_t>& dims, bool intermediateGroups);
 
 Handle createFile(const std::string& path);   //!< truncates
 //- A file held in memory (HDF5 core driver, nothing on disk): written out
