@@ -370,24 +370,6 @@ void addFit(CLI::App& app)
     });
 }
 
-//- The engine's executable: this program when it is demCore, else a
-//  demCore next to it, else demCore on PATH
-std::string defaultDemCore()
-{
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec)
-    {
-        if (self.filename() == "demCore") return self.string();
-        for (const fs::path& p : {self.parent_path()/"demCore",
-                                  self.parent_path().parent_path()/"demCore"})
-        {
-            if (fs::exists(p)) return p.string();
-        }
-    }
-    return "demCore";
-}
-
 void addCalibrate(CLI::App& app)
 {
     struct Options
@@ -433,22 +415,7 @@ void addCalibrate(CLI::App& app)
     {
         guarded("calibrate", [&]()
         {
-            std::string file = o->campaign;
-            // a name of a shipped campaign (share/demCore/cases next to
-            // the executable) unless a file of that name is here (a folder
-            // of that name, e.g. a campaign's output, is not)
-            if (!fs::is_regular_file(file))
-            {
-                fs::path shipped;
-                try { shipped = shippedDir("cases")/(file + ".toml"); }
-                catch (const std::runtime_error& e)
-                {
-                    throw std::runtime_error("no campaign file '" + file
-                                             + "' here, and no shipped one: "
-                                             + e.what());
-                }
-                if (fs::exists(shipped)) file = shipped.string();
-            }
+            const std::string file = campaignFile(o->campaign);
             const Campaign c = loadCampaign(file, o->output,
                                             o->seed >= 0 ? &o->seed : nullptr);
             CalibrateOptions opt = o->o;
@@ -458,7 +425,7 @@ void addCalibrate(CLI::App& app)
                 opt.emitDir = o->emit[1];
                 checkEmitTarget(opt.emitKind, opt.emitDir);
             }
-            if (opt.demCore.empty()) opt.demCore = defaultDemCore();
+            if (opt.demCore.empty()) opt.demCore = engineExecutable();
             if (calibrate(c, opt) != 0) throw CLI::RuntimeError(1);
         });
     });

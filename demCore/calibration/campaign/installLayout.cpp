@@ -50,6 +50,39 @@ fs::path shippedDir(const std::string& what)
 }
 
 
+std::string engineExecutable()
+{
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+    {
+        if (self.filename() == "demCore") return self.string();
+        for (const fs::path& p : {self.parent_path()/"demCore",
+                                  self.parent_path().parent_path()/"demCore"})
+        {
+            if (fs::exists(p)) return p.string();
+        }
+    }
+    return "demCore";
+}
+
+std::string campaignFile(const std::string& name)
+{
+    if (fs::is_regular_file(name))
+    {
+        return name;
+    }
+    fs::path shipped;
+    try { shipped = shippedDir("cases")/(name + ".toml"); }
+    catch (const std::runtime_error& e)
+    {
+        throw std::runtime_error("no campaign file '" + name
+                                 + "' here, and no shipped one: "
+                                 + e.what());
+    }
+    return fs::exists(shipped) ? shipped.string() : name;
+}
+
 namespace
 {
 

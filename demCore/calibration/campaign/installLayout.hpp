@@ -24,6 +24,17 @@ std::filesystem::path executableDir();
 //  naming the places searched when none does
 std::filesystem::path shippedDir(const std::string& what);
 
+//- The engine's executable: this program when it is demCore, else a
+//  demCore next to it (or one folder up), else demCore on PATH
+std::string engineExecutable();
+
+//- A campaign given to `demCore calibrate`: the file NAME when one is here
+//  (a folder of that name, e.g. a campaign's output, is not), else the
+//  shipped share/demCore/cases/NAME.toml when it exists, else NAME as it
+//  is (loading it then names what is missing); a std::runtime_error when
+//  there is no such file and no shipped folder to look in
+std::string campaignFile(const std::string& name);
+
 //- The Python interpreter for the plot scripts: the first of
 //  $DEMCORE_PYTHON, the interpreter configured at build time
 //  (DEMCORE_PYTHON, CMake) and python3 on PATH that imports numpy, h5py and

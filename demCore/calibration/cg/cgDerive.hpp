@@ -13,6 +13,8 @@
 #include "cg/cgAccumulate.hpp"
 #include "cg/coarseGraining.hpp"
 
+#include <cmath>
+
 namespace demcore
 {
 namespace calibration

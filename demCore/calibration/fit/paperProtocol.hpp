@@ -39,10 +39,11 @@
 
 namespace demcore
 {
+
+class H5File;   // demcore/io/Hdf5File.hpp
+
 namespace calibration
 {
-
-class H5File;
 
 //- The protocols of demCore fit, the default first: sequential, paper
 const std::vector<std::string>& fitProtocols();
