@@ -23,6 +23,7 @@ Outputs in DIR: comparison.csv (per run and height), summary.csv (per run
 and law), <NAME>_<law>.png, and the case folders.
 """
 import argparse
+import concurrent.futures
 import csv
 import math
 import os
@@ -123,21 +124,86 @@ def write_law(dem, path, creep):
                 % ("on" if creep else "off", dem["sigma"]))
 
 
+def demcore_exe():
+    return shutil.which("demCore") or os.path.join(PROJECT, "build", "demCore", "demCore")
+
+
+def continuum_band(dem, work, coefficients, creep, cell_size, nl=None, steady=False):
+    """The continuum cell of a DEM run: tutorials/splitBottomCell copied into
+    WORK (emptied first), run to its steady state with the coefficient
+    dictionary and the run's surface tension and solid fraction, and fitted
+    per height over the run's analysis region (demCore bandfit).
+    nl: None (the local law) or a dict with A and xiMax (a None value:
+    the dictionary's nonlocalA or xiMax, else the tutorial's default).
+    steady: the steady swirl solve (granularSwirlFoam; valid where the
+    secondary flow is negligible, e.g. the paper's cell at 0.01-0.05 rev/s,
+    not the quick cell at 1 rev/s) instead of granularFoam's pseudo time.
+    Returns (cells.csv, bandfit CSV, wall seconds of the tutorial's Allrun)."""
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    case = os.path.join(work, "splitBottomCell")
+    shutil.copytree(os.path.join(PROJECT, "tutorials", "splitBottomCell"), case,
+                    ignore=results_of_a_run)
+    shutil.copytree(os.path.join(PROJECT, "tutorials", "tools"), os.path.join(work, "tools"))
+    shutil.copy(os.path.join(PROJECT, "tutorials", "granularCoefficients"), work)
+    write_geometry(dem, os.path.join(work, "cellGeometry"), cell_size)
+    write_law(dem, os.path.join(case, "constant", "law.comparison"), creep)
+    tp = os.path.join(case, "constant", "transportProperties")
+    text = open(tp).read()
+    text = re.sub(r"solidFraction\s+[0-9.eE+-]+;",
+                  "solidFraction   %.6g;   // the DEM run's mean" % dem["solidFraction"], text)
+    open(tp, "w").write(text)
+    cmd = [os.path.join(case, "Allrun"), "-geometry", os.path.join(work, "cellGeometry"),
+           "-coefficients", os.path.abspath(coefficients), "-law", "comparison"]
+    if nl is None:
+        cmd += ["-local"]
+    else:
+        cmd += ["-nonlocal"]
+        if nl.get("A") is not None:
+            cmd += ["-A", "%.10g" % nl["A"]]
+        if nl.get("xiMax") is not None:
+            cmd += ["-xiMax", "%.10g" % nl["xiMax"]]
+    if steady:
+        cmd += ["-steady"]
+    t0 = time.time()
+    run(cmd, os.path.join(work, "log.Allrun"), cwd=case,
+        env=dict(os.environ, GRANULAR_PROJECT=PROJECT))
+    wall = time.time() - t0
+    latest = sorted(os.listdir(os.path.join(case, "postProcessing", "shearBandProfile")),
+                    key=float)[-1]
+    cells = os.path.join(case, "postProcessing", "shearBandProfile", latest, "cells.csv")
+    cont_bf = os.path.join(work, "continuum_bandfit.csv")
+    reg = dem["region"]
+    run([demcore_exe(), "bandfit", cells, "--exclude-r", str(reg["excludeRBelow"]),
+         str(reg["excludeRAbove"]), "--exclude-z", str(reg["excludeZBelow"]),
+         str(reg["excludeZAbove"]), "--fill-height", str(dem["H"]), "-o", cont_bf],
+        os.path.join(work, "log.bandfit.continuum"))
+    return cells, cont_bf, wall
+
+
 def band(path):
     rows = read_csv(path)
     return (np.array([float(r["z"]) for r in rows]), np.array([float(r["Rc"]) for r in rows]),
             np.array([float(r["W"]) for r in rows]))
 
 
-def plot(name, dem, cont_cells, dem_band, cont_band, png):
+def three_panels(dem):
+    """pyplot, a figure of three panels, and four DEM rows inside the
+    analysis region (the heights of the omega(r) panel)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
-    zs = dem["z"]
     region = dem["region"]
-    rows = [i for i, z in enumerate(zs) if region["excludeZBelow"] <= z <= region["excludeZAbove"]]
+    rows = [i for i, z in enumerate(dem["z"])
+            if region["excludeZBelow"] <= z <= region["excludeZAbove"]]
     picks = [rows[int(k*(len(rows) - 1)/3)] for k in range(4)] if rows else []
+    return plt, fig, ax, picks
+
+
+def plot(name, dem, cont_cells, dem_band, cont_band, png):
+    plt, fig, ax, picks = three_panels(dem)
+    zs = dem["z"]
     cz = np.array([float(c["z"]) for c in cont_cells])
     cr = np.array([float(c["r"]) for c in cont_cells])
     cw = np.array([float(c["omega"]) for c in cont_cells])
@@ -164,59 +230,105 @@ def plot(name, dem, cont_cells, dem_band, cont_band, png):
     plt.close(fig)
 
 
+def dictionary_value(path, key):
+    """A key's number in a coefficient dictionary (first 'key value;' line), or None."""
+    for line in open(path):
+        m = re.match(r"\s*%s\s+([0-9.eE+-]+)\s*;" % re.escape(key), line)
+        if m:
+            return float(m.group(1))
+    return None
+
+
+def plot_models(name, dem, results, png):
+    """DEM and every law of one run on the same axes: omega(r) at four
+    heights, R_c(z), W(z). results: list of (law, cells rows, (z, Rc, W))."""
+    plt, fig, ax, picks = three_panels(dem)
+    zs = dem["z"]
+    styles = ["-", "--", ":", "-."]
+    for k, i in enumerate(picks):
+        ax[0].plot(dem["r"]*1e3, dem["omega"][i], "o", ms=3, color="C%d" % k,
+                   label="DEM z = %.1f mm" % (zs[i]*1e3))
+    for j, (law, cells, _) in enumerate(results):
+        cz = np.array([float(c["z"]) for c in cells])
+        cr = np.array([float(c["r"]) for c in cells])
+        cw = np.array([float(c["omega"]) for c in cells])
+        levels = np.unique(np.round(cz, 9))
+        for k, i in enumerate(picks):
+            zc = levels[np.argmin(abs(levels - zs[i]))]
+            sel = np.isclose(cz, zc)
+            order = np.argsort(cr[sel])
+            ax[0].plot(cr[sel][order]*1e3, cw[sel][order], styles[j % 4], color="C%d" % k,
+                       label=law if k == 0 else None)
+    ax[0].set_xlabel("r [mm]"); ax[0].set_ylabel("omega = u_phi / (2 pi r Omega)")
+    ax[0].legend(fontsize=7)
+    dem_band = results[0][2][0] if results else None
+    for axis, col, lab in ((ax[1], 1, "R_c [mm]"), (ax[2], 2, "W [mm]")):
+        axis.plot(dem_band[col]*1e3, dem_band[0]*1e3, "ko", label="DEM")
+        for j, (law, _, (dem_b, cont_b)) in enumerate(results):
+            axis.plot(cont_b[col]*1e3, cont_b[0]*1e3, styles[j % 4], color="C%d" % (j + 4),
+                      label=law)
+        axis.set_xlabel(lab); axis.set_ylabel("z [mm]"); axis.legend(fontsize=8)
+    fig.suptitle("split-bottom cell, %s: DEM vs continuum, every model" % name)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("runs", nargs="+", help="NAME=path/to/cg.h5")
     ap.add_argument("--out", required=True)
     ap.add_argument("--coefficients", required=True)
     ap.add_argument("--cell-size", type=float, default=0.001)
-    ap.add_argument("--creep", choices=("off", "on", "both"), default="both")
+    ap.add_argument("--creep", choices=("off", "on", "both"), default="both",
+                    help="the local law's creep correction f_q")
+    ap.add_argument("--nonlocal", dest="with_nonlocal", choices=("off", "on"), default="off",
+                    help="also the nonlocal fluidity model (law 'nonlocal', f_q off; "
+                         "A: --nonlocal-A or the dictionary's nonlocalA)")
+    ap.add_argument("--nonlocal-A", type=float, default=None)
+    ap.add_argument("--xi-max", type=float, default=None)
+    ap.add_argument("--solver", choices=("transient", "steady"), default="transient",
+                    help="granularFoam pseudo time, or the steady swirl solve "
+                         "(granularSwirlFoam: only where the secondary flow is negligible)")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="continuum runs at a time (each one serial OpenFOAM process)")
     args = ap.parse_args()
+    if args.jobs < 1:
+        raise SystemExit("splitBottomComparison: --jobs %d: at least 1" % args.jobs)
     os.makedirs(args.out, exist_ok=True)
-    env = dict(os.environ, GRANULAR_PROJECT=PROJECT)
-    demcore = shutil.which("demCore") or os.path.join(PROJECT, "build", "demCore", "demCore")
-    creeps = {"off": [False], "on": [True], "both": [False, True]}[args.creep]
+    demcore = demcore_exe()
+    laws = [("creepOn" if c else "creepOff", c, None)
+            for c in {"off": [False], "on": [True], "both": [False, True]}[args.creep]]
+    nonlocalA = args.nonlocal_A
+    if args.with_nonlocal == "on":
+        laws.append(("nonlocal", False, {"A": args.nonlocal_A, "xiMax": args.xi_max}))
+        if nonlocalA is None:
+            nonlocalA = dictionary_value(args.coefficients, "nonlocalA")
 
-    table, summary = [], []
+    # every continuum run first (--jobs at a time), then the comparison in order
+    dems, futures = {}, {}
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs)
     for spec in args.runs:
         name, _, cg = spec.partition("=")
         dem = dem_run(cg)
-        d = dem["d"]
         top = os.path.join(os.path.abspath(args.out), name)
         os.makedirs(top, exist_ok=True)
         dem_bf = os.path.join(top, "dem_bandfit.csv")
         run([demcore, "bandfit", cg, "-o", dem_bf], os.path.join(top, "log.bandfit.dem"))
-        for creep in creeps:
-            law = "creepOn" if creep else "creepOff"
-            work = os.path.join(top, law)
-            shutil.rmtree(work, ignore_errors=True)
-            os.makedirs(work)
-            case = os.path.join(work, "splitBottomCell")
-            shutil.copytree(os.path.join(PROJECT, "tutorials", "splitBottomCell"), case,
-                            ignore=results_of_a_run)
-            shutil.copytree(os.path.join(PROJECT, "tutorials", "tools"), os.path.join(work, "tools"))
-            shutil.copy(os.path.join(PROJECT, "tutorials", "granularCoefficients"), work)
-            write_geometry(dem, os.path.join(work, "cellGeometry"), args.cell_size)
-            write_law(dem, os.path.join(case, "constant", "law.comparison"), creep)
-            tp = os.path.join(case, "constant", "transportProperties")
-            text = open(tp).read()
-            text = re.sub(r"solidFraction\s+[0-9.eE+-]+;",
-                          "solidFraction   %.6g;   // the DEM run's mean" % dem["solidFraction"], text)
-            open(tp, "w").write(text)
-            t0 = time.time()
-            run([os.path.join(case, "Allrun"), "-geometry", os.path.join(work, "cellGeometry"),
-                 "-coefficients", os.path.abspath(args.coefficients), "-law", "comparison"],
-                os.path.join(work, "log.Allrun"), cwd=case, env=env)
-            wall = time.time() - t0
-            latest = sorted(os.listdir(os.path.join(case, "postProcessing", "shearBandProfile")),
-                            key=float)[-1]
-            cells = os.path.join(case, "postProcessing", "shearBandProfile", latest, "cells.csv")
-            cont_bf = os.path.join(work, "continuum_bandfit.csv")
-            reg = dem["region"]
-            run([demcore, "bandfit", cells, "--exclude-r", str(reg["excludeRBelow"]),
-                 str(reg["excludeRAbove"]), "--exclude-z", str(reg["excludeZBelow"]),
-                 str(reg["excludeZAbove"]), "--fill-height", str(dem["H"]), "-o", cont_bf],
-                os.path.join(work, "log.bandfit.continuum"))
+        dems[name] = (dem, dem_bf)
+        for law, creep, nl in laws:
+            futures[name, law] = pool.submit(continuum_band, dem, os.path.join(top, law),
+                                             args.coefficients, creep, args.cell_size, nl,
+                                             args.solver == "steady")
+
+    table, summary = [], []
+    for spec in args.runs:
+        name = spec.partition("=")[0]
+        dem, dem_bf = dems[name]
+        d = dem["d"]
+        results = []
+        for law, creep, nl in laws:
+            cells, cont_bf, wall = futures[name, law].result()
             zd, rcd, wd = band(dem_bf)
             zc, rcc, wc = band(cont_bf)
             if len(zc) < 2 or len(zd) < 1:
@@ -242,8 +354,15 @@ def main():
                 "demWall_s": dem["wall"][1] if dem["wall"] else float("nan"),
                 "demSimulated_s": dem["wall"][0] if dem["wall"] else float("nan"),
                 "torqueDriving_Nm": tq.get("outerWall", 0) + tq.get("bottomRotating", 0),
+                "model": "local" if nl is None else "nonlocal",
+                "nonlocalA": float("nan") if nl is None or nonlocalA is None
+                             else nonlocalA,
+                "minWratio": float(np.min(ratio)), "maxWratio": float(np.max(ratio)),
+                "maxAbsWratioMinus1": float(np.max(np.abs(ratio - 1))),
             })
-            plot("%s (%s)" % (name, law), dem, read_csv(cells), (zd, rcd, wd), (zc, rcc, wc),
+            cells_rows = read_csv(cells)
+            results.append((law, cells_rows, ((zd, rcd, wd), (zc, rcc, wc))))
+            plot("%s (%s)" % (name, law), dem, cells_rows, (zd, rcd, wd), (zc, rcc, wc),
                  os.path.join(args.out, "%s_%s.png" % (name, law)))
             s = summary[-1]
             print("  %-16s %-8s R_c top DEM %.2f mm, continuum %.2f mm (%+.2f d); "
@@ -253,6 +372,9 @@ def main():
                      (s["Rc_top_continuum"] - s["Rc_top_dem"])/d, s["W_top_dem"]*1e3,
                      s["W_top_continuum"]*1e3, s["W_top_continuum"]/s["W_top_dem"],
                      s["maxAbsDeltaRc_d"], wall), flush=True)
+        if len(results) > 1:
+            plot_models(name, dem, [(law, c, b) for law, c, b in results],
+                        os.path.join(args.out, "%s_models.png" % name))
     with open(os.path.join(args.out, "comparison.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["run", "law", "z", "Rc_dem", "Rc_continuum", "deltaRc_over_d",
@@ -262,6 +384,12 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
         w.writeheader()
         w.writerows(summary)
+    print("  models side by side (max |dR_c| in d; W/W_DEM mean, min .. max):")
+    for s in summary:
+        print("  %-16s %-8s %-8s max |dR_c| %.2f d, W/W_DEM %.2f (%.2f .. %.2f)%s"
+              % (s["run"], s["law"], s["model"], s["maxAbsDeltaRc_d"], s["meanWratio"],
+                 s["minWratio"], s["maxWratio"],
+                 "" if s["model"] == "local" else ", A = %.4g" % s["nonlocalA"]))
     print("splitBottomComparison: wrote comparison.csv, summary.csv and plots in %s" % args.out)
 
 

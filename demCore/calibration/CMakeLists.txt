@@ -85,6 +85,7 @@ add_library(demCoreCalibration STATIC
     shearBandFit.cpp
     fitOutput.cpp
     coefficientDictionary.cpp
+    nonlocalFit.cpp
     campaign.cpp
     slurmScript.cpp
     calibrationCommands.cpp

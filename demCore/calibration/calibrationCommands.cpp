@@ -8,14 +8,17 @@
 #include "fitOutput.hpp"
 #include "paraviewOutput.hpp"
 #include "installLayout.hpp"
+#include "nonlocalFit.hpp"
 #include "paperProtocol.hpp"
 #include "rheologyFit.hpp"
 #include "shearBandFit.hpp"
 #include "slurmScript.hpp"
+#include "timeSeries.hpp"
 
 
 #include <algorithm>
-#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +26,7 @@
 #include <map>
 #include <iostream>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -781,6 +785,403 @@ void addParaview(CLI::App& app)
     });
 }
 
+// ---------------------------------------------------------------------------
+// fitnonlocal: the nonlocal option's A fitted to the band widths of one dry
+// DEM run by running the continuum in a loop (nonlocalFit.hpp), written
+// into the coefficient dictionary next to the other coefficients
+// ---------------------------------------------------------------------------
+
+struct FitNonlocalOptions
+{
+    std::string cg;
+    std::string coefficients;
+    std::string output;
+    std::string work;
+    std::string continuum;
+    std::string targetWidths;
+    double cellSize = 0.001;
+    double xiMax = 20;
+    std::vector<double> ARange{0.05, 2.0};
+    double tolerance = 0.03;
+    int maxEvaluations = 14;
+    int resamples = 200;
+    std::uint64_t seed = 20170413;
+};
+
+std::string shellQuoted(const std::string& s)
+{
+    std::string q = "'";
+    for (char c : s)
+    {
+        if (c == '\'') q += "'\\''";
+        else q += c;
+    }
+    return q + "'";
+}
+
+std::string fileText(const std::string& path)
+{
+    std::ifstream is(path);
+    if (!is)
+    {
+        throw std::runtime_error("cannot read '" + path + "'");
+    }
+    std::ostringstream os;
+    os << is.rdbuf();
+    return os.str();
+}
+
+//- The last n lines of a file (for a failed continuum run's message)
+std::string lastLines(const std::string& path, std::size_t n)
+{
+    std::ifstream is(path);
+    std::vector<std::string> lines;
+    std::string l;
+    while (std::getline(is, l)) lines.push_back(l);
+    std::string out;
+    for (std::size_t i = lines.size() > n ? lines.size() - n : 0; i < lines.size(); ++i)
+    {
+        out += "    " + lines[i] + "\n";
+    }
+    return out;
+}
+
+//- The continuum command: --continuum, else the project's script found
+//  through GRANULAR_PROJECT (set by the project's etc/bashrc)
+std::string continuumCommand(const std::string& given)
+{
+    if (!given.empty()) return given;
+    const char* project = std::getenv("GRANULAR_PROJECT");
+    const std::string hint =
+        ": demCore fitnonlocal runs the continuum (OpenFOAM's granularFoam with "
+        "generalizedMuI) through the project's bin/splitBottomContinuum.py; "
+        "source the project's etc/bashrc (it sets GRANULAR_PROJECT and the "
+        "OpenFOAM environment), or give --continuum COMMAND";
+    if (!project || !*project)
+    {
+        throw std::runtime_error("GRANULAR_PROJECT is not set" + hint);
+    }
+    const fs::path script = fs::path(project)/"bin"/"splitBottomContinuum.py";
+    if (!fs::exists(script))
+    {
+        throw std::runtime_error
+        (
+            "GRANULAR_PROJECT = '" + std::string(project) + "' has no "
+          + "bin/splitBottomContinuum.py" + hint
+        );
+    }
+    return shellQuoted(script.string());
+}
+
+//- The erf-fit rows of a cg as BandRows
+BandRows bandRowsOf(const ShearBandAnalysis& a)
+{
+    BandRows b;
+    for (const ShearBandRow& r : a.rows)
+    {
+        b.z.push_back(r.z);
+        b.Rc.push_back(r.Rc);
+        b.W.push_back(r.W);
+    }
+    return b;
+}
+
+//- Bootstrap resamples of the cg's widths at the target's heights (NaN where
+//  a resample's erf fit failed); none without time slices
+std::vector<BandRows> widthResamples
+(
+    const CgResult& cg,
+    const BandRows& target,
+    int n,
+    std::uint64_t seed,
+    std::size_t& block
+)
+{
+    std::vector<BandRows> out;
+    block = 0;
+    if (cg.slices.nSlices < 4 || n <= 0) return out;
+    const CgDecorrelation dec = decorrelationTime(cg);
+    block = blockLength(dec.tauSlices(), cg.slices.nSlices);
+    std::mt19937_64 rng(seed);
+    const granular::rheology::Coefficients paper;
+    for (int k = 0; k < n; ++k)
+    {
+        const std::vector<double> w =
+            movingBlockWeights(cg.slices.nSlices, block, rng);
+        const BandRows b = bandRowsOf(analyseShearBand(resampleInTime(cg, w), paper));
+        BandRows at;
+        for (std::size_t i = 0; i < target.size(); ++i)
+        {
+            double W = std::numeric_limits<double>::quiet_NaN(), Rc = W;
+            for (std::size_t j = 0; j < b.size(); ++j)
+            {
+                if (std::abs(b.z[j] - target.z[i]) < 1e-9)
+                {
+                    W = b.W[j];
+                    Rc = b.Rc[j];
+                }
+            }
+            at.z.push_back(target.z[i]);
+            at.Rc.push_back(Rc);
+            at.W.push_back(W);
+        }
+        out.push_back(at);
+    }
+    return out;
+}
+
+void addFitNonlocal(CLI::App& app)
+{
+    auto o = std::make_shared<FitNonlocalOptions>();
+    CLI::App* fn = app.add_subcommand
+    (
+        "fitnonlocal",
+        "fit the nonlocal fluidity amplitude A (nonlocalA) to the shear-band "
+        "widths of one dry run: the continuum (granularFoam, generalizedMuI "
+        "nonlocal on) of the run's cell in a loop, Brent's method on ln A, the "
+        "error from the run's bootstrap widths; writes nonlocalA and xiMax into "
+        "the coefficient dictionary"
+    );
+    fn->add_option("cg", o->cg, "the dry run's cg.h5 (or its run folder)")
+        ->required();
+    fn->add_option("--coefficients", o->coefficients,
+                   "the dictionary demCore fit wrote (granularCoefficients)")
+        ->required();
+    fn->add_option("-o,--output", o->output,
+                   "the dictionary with nonlocalA (default: --coefficients, "
+                   "rewritten)");
+    fn->add_option("--work", o->work,
+                   "folder of the continuum runs (default: nonlocalFit beside "
+                   "the output)");
+    fn->add_option("--continuum", o->continuum,
+                   "command of one continuum run (default: "
+                   "$GRANULAR_PROJECT/bin/splitBottomContinuum.py)");
+    fn->add_option("--target-widths", o->targetWidths,
+                   "a bandfit CSV (z, Rc, W) replacing the run's own widths "
+                   "(a synthetic target; no error estimate)");
+    fn->add_option("--cell-size", o->cellSize, "continuum cell size [m]")
+        ->default_val(0.001)->check(CLI::Range(1e-5, 0.05));
+    fn->add_option("--xi-max", o->xiMax, "cap of xi [d] (0 < xiMax <= 1e4)")
+        ->default_val(20)->check(CLI::Range(1e-6, 1e4));
+    fn->add_option("--a-range", o->ARange, "search interval of A")
+        ->expected(2);
+    fn->add_option("--tolerance", o->tolerance, "Brent's tolerance in ln A")
+        ->default_val(0.03)->check(CLI::Range(1e-4, 1.0));
+    fn->add_option("--max-evaluations", o->maxEvaluations,
+                   "Brent's continuum runs at most (3 to 50)")
+        ->default_val(14)->check(CLI::Range(3, 50));
+    fn->add_option("--resamples", o->resamples,
+                   "bootstrap resamples of the run's widths (0 to 10000)")
+        ->default_val(200)->check(CLI::Range(0, 10000));
+    fn->add_option("--seed", o->seed, "bootstrap seed")->default_val(20170413);
+    requireFinite(fn, {"--cell-size", "--xi-max", "--a-range", "--tolerance"});
+    fn->callback([o]()
+    {
+        guarded("fitnonlocal", [&]()
+        {
+            namespace rh = granular::rheology;
+            {
+                rh::NonlocalCoefficients nc;
+                nc.xiMax = o->xiMax;
+                const std::string bad = rh::validate(nc);
+                if (!bad.empty()) throw std::runtime_error("--xi-max: " + bad);
+            }
+            if (!(o->ARange[0] > 0) || !(o->ARange[1] > o->ARange[0])
+             || o->ARange[1] > 10)
+            {
+                std::ostringstream os;
+                os << "--a-range " << o->ARange[0] << " " << o->ARange[1]
+                   << ": need 0 < A_min < A_max <= 10 (nonlocalA's range)";
+                throw std::runtime_error(os.str());
+            }
+            const std::string cgPath = fs::absolute(fileOrInFolder
+            (
+                o->cg, "cg.h5", " (run demCore cg first)"
+            )).string();
+            const std::string dictIn = fs::absolute(o->coefficients).string();
+            const std::string dictText = fileText(dictIn);
+            const std::string dictOut = o->output.empty()
+                ? dictIn : fs::absolute(o->output).string();
+            const fs::path work = o->work.empty()
+                ? fs::path(dictOut).parent_path()/"nonlocalFit"
+                : fs::absolute(o->work);
+            const std::string command = continuumCommand(o->continuum);
+
+            const CgResult cg = readCgH5(cgPath);
+            const double d = cg.material.d;
+            if (cg.surfaceTension > 0)
+            {
+                std::cout << "demCore fitnonlocal: note: the run is wet (sigma "
+                          << cg.surfaceTension << " N/m); A is meant to be "
+                             "fitted on a dry run\n";
+            }
+            BandRows target;
+            std::vector<BandRows> resamples;
+            std::size_t block = 0;
+            if (!o->targetWidths.empty())
+            {
+                target = readBandfitCsv(o->targetWidths);
+            }
+            else
+            {
+                target = bandRowsOf(analyseShearBand(cg, rh::Coefficients()));
+                resamples = widthResamples(cg, target, o->resamples, o->seed, block);
+            }
+            std::cout << "demCore fitnonlocal: target " << target.size()
+                      << " heights ("
+                      << (o->targetWidths.empty() ? cgPath : o->targetWidths)
+                      << "), " << resamples.size() << " bootstrap resamples"
+                      << (block ? " (blocks of " + std::to_string(block)
+                                  + " slices)" : std::string())
+                      << "; continuum: " << command << "\n" << std::flush;
+
+            fs::create_directories(work);
+            // a copy of the input dictionary without an earlier nonlocalA
+            // (the continuum runs give A themselves)
+            const fs::path dictLocal = work/"granularCoefficients.local";
+            {
+                std::ofstream os(dictLocal);
+                os << withoutNonlocalCoefficients(dictText);
+                if (!os)
+                {
+                    throw std::runtime_error("cannot write '" + dictLocal.string() + "'");
+                }
+            }
+
+            const auto t0 = std::chrono::steady_clock::now();
+            ContinuumWidths run = [&](double A, std::size_t k) -> BandRows
+            {
+                char name[64];
+                std::snprintf(name, sizeof name, "eval%02zu_A%.5f", k, A);
+                const fs::path dir = work/name;
+                fs::remove_all(dir);
+                fs::create_directories(dir);
+                const std::string out = (dir/"continuum_bandfit.csv").string();
+                const std::string log = (dir/"log.continuum").string();
+                std::ostringstream cmd;
+                cmd.precision(10);
+                cmd << command << " " << shellQuoted(cgPath)
+                    << " --coefficients " << shellQuoted(dictLocal.string())
+                    << " --nonlocal-A " << A << " --xi-max " << o->xiMax
+                    << " --cell-size " << o->cellSize
+                    << " --work " << shellQuoted(dir.string())
+                    << " -o " << shellQuoted(out)
+                    << " > " << shellQuoted(log) << " 2>&1";
+                const auto s0 = std::chrono::steady_clock::now();
+                const int rc = std::system(cmd.str().c_str());
+                const double wall = std::chrono::duration<double>(
+                    std::chrono::steady_clock::now() - s0).count();
+                if (rc != 0)
+                {
+                    throw std::runtime_error
+                    (
+                        "continuum run " + std::to_string(k) + " (A = "
+                      + std::to_string(A) + ") failed (exit " + std::to_string(rc)
+                      + "; log " + log + "):\n" + lastLines(log, 15)
+                      + "  command: " + cmd.str()
+                    );
+                }
+                const BandRows rows = readBandfitCsv(out);
+                WidthMisfit m;
+                try
+                {
+                    m = widthMisfit(target, rows);
+                }
+                catch (const std::exception&)
+                {
+                    return rows;   // fitNonlocalA reports it
+                }
+                std::printf("demCore fitnonlocal: run %2zu: A = %.4f: mean (ln W/W_DEM)^2 "
+                            "= %.5f over %zu heights, W/W_DEM %.3f (%.3f .. %.3f), "
+                            "max |dR_c| %.2f d, %.0f s\n", k, A, m.objective,
+                            m.nHeights, m.meanRatio, m.minRatio, m.maxRatio,
+                            m.maxAbsDeltaRc/d, wall);
+                std::fflush(stdout);
+                return rows;
+            };
+            NonlocalFitSettings set;
+            set.Amin = o->ARange[0];
+            set.Amax = o->ARange[1];
+            set.tolLnA = o->tolerance;
+            set.maxEvaluations = std::size_t(o->maxEvaluations);
+            const NonlocalFitResult fit = fitNonlocalA(target, resamples, run, set);
+            const double wall = std::chrono::duration<double>(
+                std::chrono::steady_clock::now() - t0).count();
+
+            // the evaluations and the per-height table
+            {
+                std::ofstream os(work/"evaluations.csv");
+                os.precision(8);
+                os << "run,A,objective,heights,meanWratio,minWratio,maxWratio,"
+                      "maxAbsWratioMinus1,maxAbsDeltaRc_d\n";
+                for (std::size_t k = 0; k < fit.evaluations.size(); ++k)
+                {
+                    const NonlocalEvaluation& e = fit.evaluations[k];
+                    os << k << ',' << e.A << ',' << e.misfit.objective << ','
+                       << e.misfit.nHeights << ',' << e.misfit.meanRatio << ','
+                       << e.misfit.minRatio << ',' << e.misfit.maxRatio << ','
+                       << e.misfit.maxAbsRatioMinus1 << ','
+                       << e.misfit.maxAbsDeltaRc/d << '\n';
+                }
+                std::ofstream hs(work/"heights.csv");
+                hs.precision(8);
+                hs << "z,W_target,Rc_target,logWratio_fitted,dlnW_dlnA\n";
+                for (std::size_t i = 0; i < target.size(); ++i)
+                {
+                    hs << target.z[i] << ',' << target.W[i] << ',' << target.Rc[i]
+                       << ',' << fit.best.logRatio[i] << ',' << fit.slope[i] << '\n';
+                }
+            }
+            std::ostringstream prov1, prov2, prov3;
+            prov1.precision(4);
+            prov2.precision(4);
+            prov3.precision(4);
+            prov1 << "fitted to the erf widths of " << fit.best.nHeights
+                  << " heights of "
+                  << (o->targetWidths.empty() ? cgPath
+                      : o->targetWidths + " (target table; cell of " + cgPath + ")");
+            prov2 << "continuum: " << o->cellSize*1e3 << " mm cells, granularFoam "
+                     "pseudo time, nonlocal on, the local law of this dictionary; "
+                  << fit.evaluations.size() << " runs (" << fit.brentEvaluations
+                  << " Brent, tolerance " << o->tolerance << " in ln A"
+                  << (fit.converged ? "" : ", NOT converged")
+                  << ", 2 for the slope), " << wall << " s wall";
+            prov3 << "at the fit: mean (ln W/W_DEM)^2 " << fit.best.objective
+                  << ", W/W_DEM " << fit.best.meanRatio << " (" << fit.best.minRatio
+                  << " .. " << fit.best.maxRatio << "), max |dR_c| "
+                  << fit.best.maxAbsDeltaRc/d << " d; error from the residuals "
+                     "(if independent) " << fit.seAMisfit;
+            const std::string text = withNonlocalCoefficients
+            (
+                dictText, fit, o->xiMax, {prov1.str(), prov2.str(), prov3.str()}
+            );
+            {
+                std::ofstream os(dictOut);
+                if (!os)
+                {
+                    throw std::runtime_error("cannot write dictionary '" + dictOut + "'");
+                }
+                os << text;
+            }
+            std::printf("demCore fitnonlocal: nonlocalA = %.4f +- %.4f (%s); "
+                        "W/W_DEM %.3f (%.3f .. %.3f), max |W/W_DEM - 1| %.3f, "
+                        "max |dR_c| %.2f d over %zu heights; %zu continuum runs, "
+                        "%.0f s; wrote %s\n",
+                        fit.A, fit.seA, fit.errorMethod.c_str(), fit.best.meanRatio,
+                        fit.best.minRatio, fit.best.maxRatio,
+                        fit.best.maxAbsRatioMinus1, fit.best.maxAbsDeltaRc/d,
+                        fit.best.nHeights, fit.evaluations.size(), wall,
+                        dictOut.c_str());
+            if (!fit.converged)
+            {
+                std::printf("demCore fitnonlocal: warning: Brent's method did not "
+                            "converge in %d runs (the best A is written)\n",
+                            o->maxEvaluations);
+            }
+        });
+    });
+}
+
 } // namespace
 
 
@@ -790,6 +1191,7 @@ void addCalibrationCommands(CLI::App& app)
     addFit(app);
     addCalibrate(app);
     addBandfit(app);
+    addFitNonlocal(app);
     addParaview(app);
 }
 

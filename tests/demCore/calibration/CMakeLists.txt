@@ -34,6 +34,7 @@ calibration_add_test(testPaperProtocol SOURCES testPaperProtocol.cpp)
 calibration_add_test(testDictionaryAndCommands SOURCES testDictionaryAndCommands.cpp)
 calibration_add_test(testSlurmScript SOURCES testSlurmScript.cpp)
 calibration_add_test(testShearStress SOURCES testShearStress.cpp)
+calibration_add_test(testNonlocalFit SOURCES testNonlocalFit.cpp)
 
 # The smoke campaign needs the engine's program (inside demCore's build)
 if(TARGET demCore)
