@@ -128,7 +128,8 @@ def demcore_exe():
     return shutil.which("demCore") or os.path.join(PROJECT, "build", "demCore", "demCore")
 
 
-def continuum_band(dem, work, coefficients, creep, cell_size, nl=None, steady=False):
+def continuum_band(dem, work, coefficients, creep, cell_size, nl=None, steady=False,
+                   initial=None):
     """The continuum cell of a DEM run: tutorials/splitBottomCell copied into
     WORK (emptied first), run to its steady state with the coefficient
     dictionary and the run's surface tension and solid fraction, and fitted
@@ -138,10 +139,12 @@ def continuum_band(dem, work, coefficients, creep, cell_size, nl=None, steady=Fa
     steady: the steady swirl solve (granularSwirlFoam; valid where the
     secondary flow is negligible, e.g. the paper's cell at 0.01-0.05 rev/s,
     not the quick cell at 1 rev/s) instead of granularFoam's pseudo time.
+    initial: a case folder of an earlier run on the same mesh to start from
+    (its latest time) instead of the erf guess.
     Returns (cells.csv, bandfit CSV, wall seconds of the tutorial's Allrun)."""
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    case = os.path.join(work, "splitBottomCell")
+    case = case_of(work)
     shutil.copytree(os.path.join(PROJECT, "tutorials", "splitBottomCell"), case,
                     ignore=results_of_a_run)
     shutil.copytree(os.path.join(PROJECT, "tutorials", "tools"), os.path.join(work, "tools"))
@@ -165,6 +168,8 @@ def continuum_band(dem, work, coefficients, creep, cell_size, nl=None, steady=Fa
             cmd += ["-xiMax", "%.10g" % nl["xiMax"]]
     if steady:
         cmd += ["-steady"]
+    if initial is not None:
+        cmd += ["-initialFrom", os.path.abspath(initial)]
     t0 = time.time()
     run(cmd, os.path.join(work, "log.Allrun"), cwd=case,
         env=dict(os.environ, GRANULAR_PROJECT=PROJECT))
@@ -179,6 +184,11 @@ def continuum_band(dem, work, coefficients, creep, cell_size, nl=None, steady=Fa
          str(reg["excludeZAbove"]), "--fill-height", str(dem["H"]), "-o", cont_bf],
         os.path.join(work, "log.bandfit.continuum"))
     return cells, cont_bf, wall
+
+
+def case_of(work):
+    """The case folder continuum_band(work, ...) runs in."""
+    return os.path.join(work, "splitBottomCell")
 
 
 def band(path):

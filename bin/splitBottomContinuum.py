@@ -13,9 +13,12 @@ state; then `demCore bandfit` over the DEM run's analysis region.
 Usage:
   splitBottomContinuum.py CG.h5 --coefficients FILE --work DIR -o BANDFIT.csv
       [--nonlocal-A A [--xi-max XI] | --local] [--creep off|on] [--cell-size DX]
+      [--initial WORK2]
 Without --nonlocal-A and --local: nonlocal with the dictionary's nonlocalA.
 Writes BANDFIT.csv (demCore bandfit's columns z, A, B, Rc, W, ...) and leaves
-the case in DIR/splitBottomCell (log.Allrun in DIR).
+the case in DIR/continuum/splitBottomCell. --initial WORK2: start from the
+steady state of an earlier run of this script (its --work folder; same cell
+size) instead of the erf guess.
 """
 import argparse
 import os
@@ -23,7 +26,7 @@ import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from splitBottomComparison import continuum_band, dem_run  # noqa: E402
+from splitBottomComparison import case_of, continuum_band, dem_run  # noqa: E402
 
 
 def main():
@@ -37,6 +40,8 @@ def main():
     ap.add_argument("--local", action="store_true", help="the local law (no fluidity)")
     ap.add_argument("--creep", choices=("off", "on"), default="off")
     ap.add_argument("--cell-size", type=float, default=0.001)
+    ap.add_argument("--initial", default=None,
+                    help="the --work folder of an earlier run on the same mesh")
     args = ap.parse_args()
     if args.local and (args.nonlocal_A is not None or args.xi_max is not None):
         raise SystemExit("splitBottomContinuum: --local takes no --nonlocal-A or --xi-max")
@@ -51,8 +56,14 @@ def main():
     nl = None if args.local else {"A": args.nonlocal_A, "xiMax": args.xi_max}
     work = os.path.abspath(args.work)
     case_dir = os.path.join(work, "continuum")
+    initial = None
+    if args.initial is not None:
+        initial = case_of(os.path.join(os.path.abspath(args.initial), "continuum"))
+        if not os.path.isdir(initial):
+            raise SystemExit("splitBottomContinuum: --initial '%s': no case %s (an earlier "
+                             "--work folder of this script)" % (args.initial, initial))
     _, bandfit, wall = continuum_band(dem, case_dir, args.coefficients, args.creep == "on",
-                                      args.cell_size, nl)
+                                      args.cell_size, nl, initial=initial)
     shutil.copy(bandfit, args.output)
     print("splitBottomContinuum: %s, A = %s: %.1f s wall; wrote %s"
           % ("local" if nl is None else "nonlocal",

@@ -806,6 +806,7 @@ struct FitNonlocalOptions
     int maxEvaluations = 14;
     int resamples = 200;
     std::uint64_t seed = 20170413;
+    bool coldStart = false;
 };
 
 std::string shellQuoted(const std::string& s)
@@ -974,6 +975,9 @@ void addFitNonlocal(CLI::App& app)
                    "bootstrap resamples of the run's widths (0 to 10000)")
         ->default_val(200)->check(CLI::Range(0, 10000));
     fn->add_option("--seed", o->seed, "bootstrap seed")->default_val(20170413);
+    fn->add_flag("--cold-start", o->coldStart,
+                 "every continuum run from the erf guess (default: from the "
+                 "steady state of the earlier run nearest in ln A)");
     requireFinite(fn, {"--cell-size", "--xi-max", "--a-range", "--tolerance"});
     fn->callback([o]()
     {
@@ -1049,6 +1053,7 @@ void addFitNonlocal(CLI::App& app)
             }
 
             const auto t0 = std::chrono::steady_clock::now();
+            std::vector<std::pair<double, fs::path>> done;   // (ln A, folder)
             ContinuumWidths run = [&](double A, std::size_t k) -> BandRows
             {
                 char name[64];
@@ -1065,8 +1070,24 @@ void addFitNonlocal(CLI::App& app)
                     << " --nonlocal-A " << A << " --xi-max " << o->xiMax
                     << " --cell-size " << o->cellSize
                     << " --work " << shellQuoted(dir.string())
-                    << " -o " << shellQuoted(out)
-                    << " > " << shellQuoted(log) << " 2>&1";
+                    << " -o " << shellQuoted(out);
+                // a warm start: the steady state of the run nearest in ln A
+                const fs::path* nearest = nullptr;
+                double dist = 0;
+                for (const auto& e : done)
+                {
+                    const double dd = std::abs(e.first - std::log(A));
+                    if (!nearest || dd < dist)
+                    {
+                        nearest = &e.second;
+                        dist = dd;
+                    }
+                }
+                if (nearest && !o->coldStart)
+                {
+                    cmd << " --initial " << shellQuoted(nearest->string());
+                }
+                cmd << " > " << shellQuoted(log) << " 2>&1";
                 const auto s0 = std::chrono::steady_clock::now();
                 const int rc = std::system(cmd.str().c_str());
                 const double wall = std::chrono::duration<double>(
@@ -1082,6 +1103,7 @@ void addFitNonlocal(CLI::App& app)
                     );
                 }
                 const BandRows rows = readBandfitCsv(out);
+                done.emplace_back(std::log(A), dir);
                 WidthMisfit m;
                 try
                 {
@@ -1145,7 +1167,10 @@ void addFitNonlocal(CLI::App& app)
                   << fit.evaluations.size() << " runs (" << fit.brentEvaluations
                   << " Brent, tolerance " << o->tolerance << " in ln A"
                   << (fit.converged ? "" : ", NOT converged")
-                  << ", 2 for the slope), " << wall << " s wall";
+                  << ", 2 for the slope"
+                  << (o->coldStart ? ", each from the erf guess"
+                      : ", each from the steady state of the run nearest in ln A")
+                  << "), " << wall << " s wall";
             prov3 << "at the fit: mean (ln W/W_DEM)^2 " << fit.best.objective
                   << ", W/W_DEM " << fit.best.meanRatio << " (" << fit.best.minRatio
                   << " .. " << fit.best.maxRatio << "), max |dR_c| "

@@ -55,6 +55,14 @@ granular_add_case(inclinedPlane.refinement.fullLaw inclinedPlane LONG
 # reproducing the local law
 granular_add_case(fluidityLayer fluidityLayer TIMEOUT 300)
 
+# demCore fitnonlocal with the real continuum (issue 15, item 3): the
+# continuum's own widths at A = 0.3 (quick dry cell, 2 mm) as the target give
+# A = 0.3 back; the dictionary it writes runs unchanged, nonlocal and local
+add_test(NAME case.nonlocalFit.synthetic
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/nonlocalFit
+            ${CMAKE_CURRENT_BINARY_DIR}/run/nonlocalFit)
+set_tests_properties(case.nonlocalFit.synthetic PROPERTIES LABELS cases TIMEOUT 1500)
+
 # The steady swirl solve (issue 15) against granularFoam's pseudo time on the
 # paper cell at 2 mm: the same R_c(z), W(z) within 0.05 d
 granular_add_case(splitBottomCell.benchmark splitBottomCell TIMEOUT 600
