@@ -16,11 +16,19 @@ For each coarse-grained DEM run (cg.h5 of `demCore cg`), this script
      (continuum / DEM ratio) at the DEM's heights, and plots omega(r) at
      four heights, R_c(z) and W(z), DEM and continuum on the same axes.
 
+  5. with --nonlocal on, also the nonlocal fluidity model (law "nonlocal",
+     f_q off, A from --nonlocal-A or the dictionary's nonlocalA) and, per
+     run, every model on the same axes (<NAME>_models.png); summary.csv has
+     per run and law max |dR_c|/d and the W ratio (mean, min, max, max
+     |W/W_DEM - 1|) with the model and its A.
+
 Usage:
   splitBottomComparison.py --out DIR --coefficients FILE
-      [--cell-size 0.001] [--creep off|on|both] NAME=CG.h5 [NAME=CG.h5 ...]
+      [--cell-size 0.001] [--creep off|on|both|none] [--nonlocal off|on]
+      [--nonlocal-A A] [--xi-max XI] [--solver transient|steady] [--jobs N]
+      NAME=CG.h5 [NAME=CG.h5 ...]
 Outputs in DIR: comparison.csv (per run and height), summary.csv (per run
-and law), <NAME>_<law>.png, and the case folders.
+and law), <NAME>_<law>.png, <NAME>_models.png, and the case folders.
 """
 import argparse
 import concurrent.futures
@@ -290,8 +298,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--coefficients", required=True)
     ap.add_argument("--cell-size", type=float, default=0.001)
-    ap.add_argument("--creep", choices=("off", "on", "both"), default="both",
-                    help="the local law's creep correction f_q")
+    ap.add_argument("--creep", choices=("off", "on", "both", "none"), default="both",
+                    help="the local law's creep correction f_q (none: no local law)")
     ap.add_argument("--nonlocal", dest="with_nonlocal", choices=("off", "on"), default="off",
                     help="also the nonlocal fluidity model (law 'nonlocal', f_q off; "
                          "A: --nonlocal-A or the dictionary's nonlocalA)")
@@ -308,7 +316,9 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     demcore = demcore_exe()
     laws = [("creepOn" if c else "creepOff", c, None)
-            for c in {"off": [False], "on": [True], "both": [False, True]}[args.creep]]
+            for c in {"off": [False], "on": [True], "both": [False, True], "none": []}[args.creep]]
+    if not laws and args.with_nonlocal == "off":
+        raise SystemExit("splitBottomComparison: --creep none without --nonlocal on: no model")
     nonlocalA = args.nonlocal_A
     if args.with_nonlocal == "on":
         laws.append(("nonlocal", False, {"A": args.nonlocal_A, "xiMax": args.xi_max}))

@@ -6,12 +6,14 @@
 // The same fit with the real continuum (granularFoam) on a synthetic
 // target: the case test case.nonlocalFit.synthetic.
 #include "nonlocalFit.hpp"
+#include "campaignTestSupport.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -279,4 +281,52 @@ TEST(NonlocalFit, BandfitTableBadInputIsNamed)
     EXPECT_NE(message(neg).find("is not > 0"), std::string::npos) << message(neg);
     EXPECT_NE(message(::testing::TempDir() + "nlfMissing.csv").find("cannot open"),
               std::string::npos);
+}
+
+
+TEST(NonlocalFit, CommandBadInputIsNamed)
+{
+    // the command's own checks, before any continuum run: no continuum
+    // found, a bad A interval, a failing continuum, a continuum writing a
+    // table without W; the dictionary is left unchanged each time
+    const std::string exe = DEMCORE_CALIBRATE_EXE;
+    const std::string cg = std::string(GRANULAR_PROJECT_DIR)
+                         + "/tests/cases/nonlocalFitData/quickDry.cg.h5";
+    const std::string dict = tempFile("nlfDict",
+        "mu_o 0.16;\naPrime 0.75;\na 1.47;\n");
+    const std::string work = ::testing::TempDir() + "nlfWork";
+    auto run = [&](const std::string& args, int& rc)
+    {
+        return campaignTest::shell(exe + " fitnonlocal " + cg + " --coefficients "
+                                   + dict + " --work " + work + " " + args + " 2>&1", rc);
+    };
+    int rc = 0;
+    std::string out = campaignTest::shell("env -u GRANULAR_PROJECT " + exe
+        + " fitnonlocal " + cg + " --coefficients " + dict + " 2>&1", rc);
+    EXPECT_NE(rc, 0);
+    EXPECT_NE(out.find("GRANULAR_PROJECT is not set"), std::string::npos) << out;
+    EXPECT_NE(out.find("give --continuum COMMAND"), std::string::npos) << out;
+
+    out = run("--continuum true --a-range 0.5 0.1", rc);
+    EXPECT_NE(rc, 0);
+    EXPECT_NE(out.find("--a-range 0.5 0.1: need 0 < A_min < A_max <= 10"),
+              std::string::npos) << out;
+
+    out = run("--continuum false", rc);
+    EXPECT_NE(rc, 0);
+    EXPECT_NE(out.find("continuum run 0 (A = "), std::string::npos) << out;
+    EXPECT_NE(out.find("failed (exit"), std::string::npos) << out;
+    EXPECT_NE(out.find("log.continuum"), std::string::npos) << out;
+
+    // a "continuum" that writes a table without W (it gets -o PATH last)
+    const std::string script = tempFile("nlfBadContinuum.sh",
+        "#!/bin/sh\nfor a; do out=$a; done\nprintf 'z,Rc\\n0.01,0.03\\n' > \"$out\"\n");
+    out = run("--continuum 'sh " + script + "'", rc);
+    EXPECT_NE(rc, 0);
+    EXPECT_NE(out.find("no column 'W'"), std::string::npos) << out;
+
+    std::ifstream is(dict);
+    const std::string after((std::istreambuf_iterator<char>(is)),
+                            std::istreambuf_iterator<char>());
+    EXPECT_EQ(after, "mu_o 0.16;\naPrime 0.75;\na 1.47;\n");
 }
