@@ -67,7 +67,7 @@ def main():
     shutil.copy(bandfit, args.output)
     print("splitBottomContinuum: %s, A = %s: %.1f s wall; wrote %s"
           % ("local" if nl is None else "nonlocal",
-             "dictionary's" if nl is None or nl["A"] is None
+             "-" if nl is None else "dictionary's" if nl["A"] is None
              else "%.6g" % nl["A"], wall, args.output))
 
 
