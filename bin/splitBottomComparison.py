@@ -304,6 +304,8 @@ def main():
                     help="also the nonlocal fluidity model (law 'nonlocal', f_q off; "
                          "A: --nonlocal-A or the dictionary's nonlocalA)")
     ap.add_argument("--nonlocal-A", type=float, default=None)
+    ap.add_argument("--nonlocal-runs", nargs="+", default=None, metavar="NAME",
+                    help="the runs that get the nonlocal law (default: every run)")
     ap.add_argument("--xi-max", type=float, default=None)
     ap.add_argument("--solver", choices=("transient", "steady"), default="transient",
                     help="granularFoam pseudo time, or the steady swirl solve "
@@ -337,6 +339,9 @@ def main():
         run([demcore, "bandfit", cg, "-o", dem_bf], os.path.join(top, "log.bandfit.dem"))
         dems[name] = (dem, dem_bf)
         for law, creep, nl in laws:
+            if nl is not None and args.nonlocal_runs is not None \
+                    and name not in args.nonlocal_runs:
+                continue
             futures[name, law] = pool.submit(continuum_band, dem, os.path.join(top, law),
                                              args.coefficients, creep, args.cell_size, nl,
                                              args.solver == "steady")
@@ -348,6 +353,8 @@ def main():
         d = dem["d"]
         results = []
         for law, creep, nl in laws:
+            if (name, law) not in futures:
+                continue
             cells, cont_bf, wall = futures[name, law].result()
             zd, rcd, wd = band(dem_bf)
             zc, rcc, wc = band(cont_bf)
