@@ -93,6 +93,7 @@ add_library(demCoreCalibration STATIC
     fit/uncertainty.cpp
     fit/paperProtocol.cpp
     fit/shearBandFit.cpp
+    fit/nonlocalFit.cpp
     campaign/campaign.cpp
     campaign/slurmScript.cpp
     campaign/installLayout.cpp

@@ -37,6 +37,7 @@ calibration_add_test(testPaperProtocol SOURCES fit/testPaperProtocol.cpp)
 calibration_add_test(testDictionaryAndCommands SOURCES io/testDictionaryAndCommands.cpp)
 calibration_add_test(testSlurmScript SOURCES campaign/testSlurmScript.cpp)
 calibration_add_test(testShearStress SOURCES cg/testShearStress.cpp)
+calibration_add_test(testNonlocalFit SOURCES fit/testNonlocalFit.cpp)
 
 # The smoke campaign needs the engine's program (inside demCore's build)
 if(TARGET demCore)
