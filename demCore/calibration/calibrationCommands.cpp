@@ -653,63 +653,6 @@ std::string continuumCommand(const std::string& given)
     return shellQuoted(script.string());
 }
 
-//- The erf-fit rows of a cg as BandRows
-BandRows bandRowsOf(const ShearBandAnalysis& a)
-{
-    BandRows b;
-    for (const ShearBandRow& r : a.rows)
-    {
-        b.z.push_back(r.z);
-        b.Rc.push_back(r.Rc);
-        b.W.push_back(r.W);
-    }
-    return b;
-}
-
-//- Bootstrap resamples of the cg's widths at the target's heights (NaN where
-//  a resample's erf fit failed); none without time slices
-std::vector<BandRows> widthResamples
-(
-    const CgResult& cg,
-    const BandRows& target,
-    int n,
-    std::uint64_t seed,
-    std::size_t& block
-)
-{
-    std::vector<BandRows> out;
-    block = 0;
-    if (cg.slices.nSlices < 4 || n <= 0) return out;
-    const CgDecorrelation dec = decorrelationTime(cg);
-    block = blockLength(dec.tauSlices(), cg.slices.nSlices);
-    std::mt19937_64 rng(seed);
-    const granular::rheology::Coefficients paper;
-    for (int k = 0; k < n; ++k)
-    {
-        const std::vector<double> w =
-            movingBlockWeights(cg.slices.nSlices, block, rng);
-        const BandRows b = bandRowsOf(analyseShearBand(resampleInTime(cg, w), paper));
-        BandRows at;
-        for (std::size_t i = 0; i < target.size(); ++i)
-        {
-            double W = std::numeric_limits<double>::quiet_NaN(), Rc = W;
-            for (std::size_t j = 0; j < b.size(); ++j)
-            {
-                if (std::abs(b.z[j] - target.z[i]) < 1e-9)
-                {
-                    W = b.W[j];
-                    Rc = b.Rc[j];
-                }
-            }
-            at.z.push_back(target.z[i]);
-            at.Rc.push_back(Rc);
-            at.W.push_back(W);
-        }
-        out.push_back(at);
-    }
-    return out;
-}
-
 void addFitNonlocal(CLI::App& app)
 {
     auto o = std::make_shared<FitNonlocalOptions>();

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -59,6 +60,25 @@ struct BandRows
 //- The rows of a bandfit CSV (columns z, Rc, W; others ignored), sorted by
 //  z; throws naming the file, the line and what is wrong
 BandRows readBandfitCsv(const std::string& path);
+
+struct CgResult;
+struct ShearBandAnalysis;
+
+//- The erf-fit rows (z, R_c, W) of a shear-band analysis
+BandRows bandRowsOf(const ShearBandAnalysis& analysis);
+
+//- Block-bootstrap resamples of a cg's band widths at the target's heights
+//  (circular moving blocks of ceil(3 tau_int) time slices, each resample
+//  erf-fitted again; NaN where a resample's fit failed); none when the cg
+//  has fewer than 4 time slices. block: the block length used (0: none)
+std::vector<BandRows> widthResamples
+(
+    const CgResult& cg,
+    const BandRows& target,
+    int n,
+    std::uint64_t seed,
+    std::size_t& block
+);
 
 //- The continuum's widths against a target at the target's heights
 struct WidthMisfit
