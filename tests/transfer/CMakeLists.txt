@@ -16,3 +16,9 @@ add_test(NAME transfer.collapse
             ${CMAKE_CURRENT_BINARY_DIR}/full --acceptance)
 set_tests_properties(transfer.collapse PROPERTIES
     LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
+# bin/siloDischarge.py (the silo's discharge rate and Beverloo fit, shared by
+# the DEM and the continuum) against hand computations (about 1 s)
+add_test(NAME transfer.siloDischarge
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/testSiloDischarge.py)
+set_tests_properties(transfer.siloDischarge PROPERTIES
+    LABELS transfer TIMEOUT 60)
