@@ -5,7 +5,7 @@
 include(GoogleTest)
 
 function(calibration_add_test name)
-    cmake_parse_arguments(arg "" "LABEL" "SOURCES" ${ARGN})
+    cmake_parse_arguments(arg "" "LABEL;FIXTURE" "SOURCES" ${ARGN})
     add_executable(${name} ${arg_SOURCES})
     target_compile_options(${name} PRIVATE -Wall -Wextra -Wold-style-cast)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_LIST_DIR})
@@ -22,9 +22,15 @@ function(calibration_add_test name)
     if(arg_LABEL)
         set(label ${arg_LABEL})
     endif()
+    # FIXTURE: the discovered tests require that ctest fixture (its cleanup
+    # test runs after them even when they fail or ctest kills them)
+    set(fixture "")
+    if(arg_FIXTURE)
+        set(fixture FIXTURES_REQUIRED ${arg_FIXTURE})
+    endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-        PROPERTIES LABELS "${label}" TIMEOUT 3600)
+        PROPERTIES LABELS "${label}" TIMEOUT 3600 ${fixture})
 endfunction()
 
 calibration_add_test(testCoarseGraining SOURCES cg/testCoarseGraining.cpp)
@@ -61,7 +67,15 @@ if(TARGET demCore)
     # a real single-node Slurm on localhost (localSlurm.sh: installs and
     # starts it, as root): only with ./Alltest --full
     calibration_add_test(testSlurmCampaign SOURCES campaign/testSlurmCampaign.cpp
-                         LABEL long)
+                         LABEL long FIXTURE localSlurmDaemons)
+    # the daemons stop even when ctest kills the test at its timeout (the
+    # test's own destructor then never runs): a fixture cleanup, which ctest
+    # adds to any run that selects the test. The state folder is the test's,
+    # fs::temp_directory_path() (TMPDIR or /tmp)
+    add_test(NAME SlurmCampaign.stopDaemons
+        COMMAND bash -c "${CMAKE_CURRENT_LIST_DIR}/campaign/localSlurm.sh stop \"\${TMPDIR:-/tmp}/demCoreTestSlurm\"")
+    set_tests_properties(SlurmCampaign.stopDaemons PROPERTIES
+        LABELS long FIXTURES_CLEANUP localSlurmDaemons TIMEOUT 60)
     target_compile_definitions(testSlurmCampaign PRIVATE
         DEMCORE_EXE="$<TARGET_FILE:demCore>")
     add_dependencies(testSlurmCampaign demCore)
