@@ -528,14 +528,16 @@ TEST(NonlocalFluidity, LocalFluidityReproducesTheLocalLawExactly)
                 {
                     const ShearRate rate = ShearRate::fromPaperDefinition(gd);
                     const Evaluation e = law.evaluate(rate, p);
-                    const double gLoc = nl.localFluidity(e.mu, p);
-                    EXPECT_NEAR(gLoc*e.mu/gd, 1.0, 1e-10)
+                    // the dry stress ratio mu_d = tau/(p + p_c)
+                    const double muD = nl.stressRatio(e.shearStress, p);
+                    const double gLoc = nl.localFluidity(muD, p);
+                    EXPECT_NEAR(gLoc*muD/gd, 1.0, 1e-10)
                         << "p " << p << " gammaDot " << gd << " sigma " << sigma;
-                    // and the stress of nu = p/(2 rho_b g): tau = mu p
+                    // and the stress of nu = (p + p_c)/(2 rho_b g): tau = mu p
                     const double rhoBulk = 1200;
                     const double nu = NonlocalFluidity::kinematicViscosityOpenFOAM
                     (
-                        gLoc, p, rhoBulk
+                        gLoc, nl.effectivePressure(p), rhoBulk
                     );
                     EXPECT_NEAR(rhoBulk*nu*2*gd/(e.mu*p), 1.0, 1e-10);
                 }
@@ -582,15 +584,52 @@ TEST(NonlocalFluidity, SlopeOfTheLocalFluidityByHand)
 
 TEST(NonlocalFluidity, StaticFrictionIsMuOTimesThePressureCorrections)
 {
-    // mu_s,eff = mu_o f_g f_c f_p, no f_q (hand values at p = 10 Pa, wet)
+    // mu_s,eff = mu_o f_g f_p, no f_q, no f_c (f_c is the cohesive
+    // pressure; hand values at p = 10 Pa, wet)
     const double sigma = 0.1, p = 10.0;
     const NonlocalFluidity nl = nonlocalModel(Corrections(), sigma);
     const MaterialProperties m = MaterialProperties::paper(sigma);
     const double pg = p/(m.rho*m.d*m.g), ps = p*m.d/m.k;
-    const double Bo = m.capillaryForceMax/(p*m.d*m.d);
     const double expected = 0.16*(1 - 0.75*std::exp(-pg/2.30))
-        *(1 + 1.47*Bo)*(1 - std::sqrt(ps/0.90));
+        *(1 - std::sqrt(ps/0.90));
     EXPECT_NEAR(nl.staticFriction(p)/expected, 1.0, 1e-13);
+}
+
+TEST(NonlocalFluidity, CohesivePressureByHand)
+{
+    // p_c = a f_c_max/d^2, f_c_max = 2 pi (d/2) sigma cos(20 deg): sigma 0.1,
+    // d 2.2 mm, a 1.47 (paper): 2 pi 1.1e-3 0.1 0.93969 = 6.4946e-4 N,
+    // p_c = 1.47 6.4946e-4/(2.2e-3)^2 = 197.25 Pa
+    const double sigma = 0.1;
+    const NonlocalFluidity wet = nonlocalModel(Corrections(), sigma);
+    const double fcMax = 2*pi*1.1e-3*0.1*std::cos(20*pi/180);
+    const double pc = 1.47*fcMax/(2.2e-3*2.2e-3);
+    EXPECT_NEAR(pc, 197.25, 0.01);
+    EXPECT_NEAR(wet.cohesivePressure()/pc, 1.0, 1e-12);
+    EXPECT_NEAR(wet.effectivePressure(30.0)/(30.0 + pc), 1.0, 1e-12);
+    // mu p = mu_d (p + p_c): the dry stress ratio of the local law's stress
+    // at (gammaDot 0.5 1/s, p 30 Pa) is mu_I f_g f_p at that I (by hand)
+    const double p = 30.0, gd = 0.5;
+    const MaterialProperties m = MaterialProperties::paper(sigma);
+    const double I = gd*m.d/std::sqrt(p/m.rho);
+    const double muD = (0.16 + (0.40 - 0.16)/(1 + 0.07/I))
+        *(1 - 0.75*std::exp(-p/(m.rho*m.d*m.g)/2.30))
+        *(1 - std::sqrt(p*m.d/m.k/0.90))
+        *(1 - std::exp(-std::pow(I/4.85e-5, 0.48)));
+    const double tau =
+        wet.local().shearStress(ShearRate::fromPaperDefinition(gd), p);
+    EXPECT_NEAR(wet.stressRatio(tau, p)/muD, 1.0, 1e-12);
+    EXPECT_NEAR(wet.friction(I, p)/muD, 1.0, 1e-12);
+    // p -> 0: nu = (p + p_c)/(2 rho_b g) stays finite (p_c/(2 rho_b g))
+    EXPECT_NEAR(NonlocalFluidity::kinematicViscosityOpenFOAM
+                (
+                    2.0, wet.effectivePressure(0.0), 1200
+                ), pc/(2*1200*2.0), 1e-12);
+    // dry, or cohesion switched off: p_c = 0
+    EXPECT_EQ(nonlocalModel(Corrections(), 0.0).cohesivePressure(), 0.0);
+    Corrections noCohesion;
+    noCohesion.cohesion = false;
+    EXPECT_EQ(nonlocalModel(noCohesion, sigma).cohesivePressure(), 0.0);
 }
 
 TEST(NonlocalFluidity, CooperativityLengthAndItsCap)

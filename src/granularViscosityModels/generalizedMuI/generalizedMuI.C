@@ -890,7 +890,8 @@ void Foam::viscosityModels::generalizedMuI::initialiseFluidity()
     forAll(g, celli)
     {
         const scalar pC = max(pToPa*p[celli], pMin);
-        g[celli] = pC/(2*rhoBulk_*nu_[celli]);
+        g[celli] =
+            nonlocalModel_->effectivePressure(pC)/(2*rhoBulk_*nu_[celli]);
     }
     g.correctBoundaryConditions();
 }
@@ -936,10 +937,11 @@ void Foam::viscosityModels::generalizedMuI::solveFluidity()
     {
         const scalar pC = max(pToPa*p[celli], pMin);
         const scalar srC = max(sr[celli], strainRateMin_);
-        // the fluidity the last momentum solve used, g_k = p/(2 rho_bulk
-        // nu), and the stress ratio of the flow mu = gammaDot/g_k
-        // = rho_bulk nu strainRate/p
-        const scalar gk = pC/(2*rhoBulk_*nu_[celli]);
+        // the fluidity the last momentum solve used, g_k = (p + p_c)/(2
+        // rho_bulk nu), and the dry stress ratio of the flow mu_d =
+        // gammaDot/g_k = rho_bulk nu strainRate/(p + p_c)
+        const scalar gk =
+            nonlocalModel_->effectivePressure(pC)/(2*rhoBulk_*nu_[celli]);
         const scalar mu = 0.5*srC/gk;
         scalar gLoc = 0, xi = 0, slope = 0;
         try
@@ -1012,7 +1014,7 @@ void Foam::viscosityModels::generalizedMuI::nuFromFluidity()
             r.nu = gValue > 0
               ? gr::NonlocalFluidity::kinematicViscosityOpenFOAM
                 (
-                    gValue, pC, rhoBulk_
+                    gValue, nonlocalModel_->effectivePressure(pC), rhoBulk_
                 )
               : GREAT;
             if (!(r.nu <= nuMax_))

@@ -80,19 +80,22 @@ Description
         xiMax           20;     // cap of xi in particle diameters
     \endverbatim
     (nonlocalA and xiMax belong in the coefficient file; required when the
-    option is on, ranges in rheologyCore/coefficients.H). Per call of
-    correct(): the fluidity the momentum equation just used, g_k = p/(2
-    rho_bulk nu), the stress ratio of the present flow mu = gammaDot/g_k =
-    rho_bulk nu strainRate/p, the core's g_loc(mu, p), xi(mu, p) and
-    dln g_loc/dln mu (rheologyCore/nonlocalFluidity.H), and one solve of
-    the fvScalarMatrix of
+    option is on, ranges in rheologyCore/coefficients.H). Cohesion enters
+    as the cohesive pressure p_c = a f_c_max/d^2 (mu p = mu_d (p + p_c);
+    p_c = 0 dry; the core's CHOICE, measured on the wet quick cells). Per
+    call of correct(): the fluidity the momentum equation just used, g_k
+    = (p + p_c)/(2 rho_bulk nu), the dry stress ratio of the present flow
+    mu_d = gammaDot/g_k = rho_bulk nu strainRate/(p + p_c), the core's
+    g_loc(mu_d, p), xi(mu_d, p) and dln g_loc/dln mu_d
+    (rheologyCore/nonlocalFluidity.H), and one solve of the
+    fvScalarMatrix of
 
         laplacian(g) = (g - g_loc(gammaDot/g))/xi^2
 
     linearised in g at g_k for the present gammaDot (one Newton step):
 
         laplacian(g) = ((1 + q) g - g_loc - q g_k)/xi^2,
-        q = (g_loc/g_k) dln g_loc/dln mu  (>= 0)
+        q = (g_loc/g_k) dln g_loc/dln mu_d  (>= 0)
 
     At convergence it is Henann & Kamrin's equation. CHOICE: the plain
     iteration g = g_loc(mu_k) + xi^2 laplacian(g) maps an error of g into
@@ -103,10 +106,11 @@ Description
     present, with its per-patch boundary conditions; otherwise created
     with zeroGradient, zero flux, on every non-constraint patch; linear
     solver: the fvSolution solvers entry "fluidity"), then
-    nu = p/(2 rho_bulk g) (gammaDot = g mu, strainRate = 2 gammaDot), with
-    the same floors, cap and relaxation. The first call (construction)
-    takes the local law and sets g = gammaDot/mu from it, unless the
-    fluidity field was read. writeFields may add gLoc and xi.
+    nu = (p + p_c)/(2 rho_bulk g) (gammaDot = g mu_d, strainRate = 2
+    gammaDot), with the same floors, cap and relaxation. The first call
+    (construction) takes the local law and sets g = gammaDot/mu_d from
+    it, unless the fluidity field was read. writeFields may add gLoc and
+    xi; with nonlocal on, the output 'mu' is mu_d (= mu dry).
 
     Choices (where the paper or OpenFOAM is silent):
       - g is a key of the model, not read from constant/g: the model also
