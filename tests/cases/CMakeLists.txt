@@ -54,6 +54,10 @@ granular_add_case(inclinedPlane.refinement.fullLaw inclinedPlane LONG
 # its cosh solution on 20/40/80 cells (order of convergence), and g = g_loc
 # reproducing the local law
 granular_add_case(fluidityLayer fluidityLayer TIMEOUT 300)
+# the same layer wet (sigma 0.1, cohesion on): the fluidity of the dry stress
+# ratio mu_d = tau/(p + p_c) (cohesive pressure p_c = a f_c_max/d^2) against
+# the same cosh solution, and mu_d (p + p_c) = the full law's mu(I) p
+granular_add_case(fluidityLayer.wet fluidityLayer TIMEOUT 300 ARGS -sigma 0.1)
 
 # demCore fitnonlocal with the real continuum (issue 15, item 3): the
 # continuum's own widths at A = 0.3 (quick dry cell, 2 mm) as the target give

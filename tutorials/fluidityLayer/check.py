@@ -1,7 +1,12 @@
 #!/usr/bin/python3
 """Checks of the nonlocal fluidity option in a 1-D sheared layer (Allrun).
 
-Usage: check.py RUNS N1 N2 ...   (RUNS/wallN and RUNS/zeroFlux)
+Usage: check.py [--sigma S] RUNS N1 N2 ...   (RUNS/wallN and RUNS/zeroFlux)
+
+--sigma S (wet layer, cohesion on): the model's 'mu' is then the dry stress
+ratio mu_d = tau/(p + p_c), p_c = a f_c_max/d^2, and everything below holds
+for mu_d with the dry law (f_c left out); 2. also asserts mu_d (p + p_c) =
+mu(I) p with the full law's f_c(Bo) = 1 + a Bo (paperRheology).
 
 1. wallN (g = G_WALL at both walls): the stress ratio mu is uniform; g against
        g = g_loc + (g_w - g_loc) cosh((y - H/2)/xi)/cosh(H/(2 xi)),
@@ -31,6 +36,12 @@ D, RHO, K, G = 2.2e-3, 2000.0, 120.0, 9.81
 A = 0.48
 LAW = dict(softness=True, smallPressure=True, creep=False, cohesion=False)
 MAT = pr.Material(D, RHO, K, G, 0.0)
+SIGMA = 0.0
+
+
+def capillary_force_max(sigma):
+    """f_c_max = 2 pi R sigma cos(theta), R = d/2, theta = 20 degrees."""
+    return 2*math.pi*(D/2)*sigma*math.cos(math.radians(20.0))
 
 
 def mu_law(I):
@@ -98,6 +109,20 @@ def main(runs, cells):
     if not (dev_mu < 1e-6 and dev_g < 1e-6):
         print("FAIL: g = g_loc does not reproduce the local law to 1e-6")
         ok = False
+    if SIGMA > 0:
+        # the stress of the model, mu_d (p + p_c), against the full law's
+        # mu(I) p = mu_I f_g f_p (1 + a Bo) p
+        fc = capillary_force_max(SIGMA)
+        p_c = pr.APPENDIX["a"]*fc/D**2
+        wet = pr.Material(D, RHO, K, G, fc)
+        _, ps_w, pg_w, bo_w = wet.numbers(gamma_dot, P)
+        tau_law = pr.friction(I, ps_w, pg_w, bo_w, **dict(LAW, cohesion=True))*P
+        dev_tau = float(abs(mu*(P + p_c) - tau_law).max()/tau_law)
+        print("zeroFlux wet: sigma %g N/m, Bo %.4f, p_c %.4f Pa, full-law tau %.6f Pa, "
+              "max rel. dev. of mu_d (p + p_c) %.2e" % (SIGMA, bo_w, p_c, tau_law, dev_tau))
+        if not dev_tau < 1e-6:
+            print("FAIL: mu_d (p + p_c) is not the full law's stress to 1e-6")
+            ok = False
     print("check: %s" % ("passed" if ok else "FAILED"))
     return 0 if ok else 1
 
@@ -108,4 +133,8 @@ def _cosh_profile(y, xi):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1], [int(a) for a in sys.argv[2:]]))
+    args = sys.argv[1:]
+    if args[:1] == ["--sigma"]:
+        SIGMA = float(args[1])
+        args = args[2:]
+    sys.exit(main(args[0], [int(a) for a in args[1:]]))
