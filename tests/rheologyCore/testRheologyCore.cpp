@@ -573,7 +573,8 @@ TEST(NonlocalFluidity, SlopeOfTheLocalFluidityByHand)
     EXPECT_NEAR(nl.localFluiditySlope(mu, 100.0)/expected, 1.0, 1e-8);
     // and against a difference of localFluidity itself, every correction on
     const NonlocalFluidity wet = nonlocalModel(Corrections(), 0.1);
-    const double m = 0.3, p = 50.0, h = 1e-6;
+    // (m: a dry stress ratio inside the law's range at 50 Pa, 0 .. 0.207)
+    const double m = 0.15, p = 50.0, h = 1e-6;
     const double numeric =
         (std::log(wet.localFluidity(m*(1 + h), p))
        - std::log(wet.localFluidity(m*(1 - h), p)))/(std::log1p(h) - std::log1p(-h));
