@@ -308,8 +308,8 @@ private:
         //  stress ratio of the present U and nu
         void solveFluidity();
 
-        //- Nonlocal option: nu = p/(2 rho_bulk g) with the floors, the cap
-        //  and the relaxation (and the output fields)
+        //- Nonlocal option: nu = (p + p_c)/(2 rho_bulk g) with the floors,
+        //  the cap and the relaxation (and the output fields)
         void nuFromFluidity();
 
         //- Nonlocal option: g = gammaDot/mu of the present nu (local law)
