@@ -72,6 +72,17 @@ set_tests_properties(case.nonlocalFit.synthetic PROPERTIES LABELS cases TIMEOUT 
 granular_add_case(splitBottomCell.benchmark splitBottomCell TIMEOUT 600
     ARGS -cellSize 0.002 -benchmark)
 
+# The nonlocal model in the wet quick cell (issue 15): the main job's quick
+# cell (system/cellGeometry.quick, 2 mm), sigma 0.1, its fitted coefficients
+# (nonlocalA 0.247): with cohesion as the factor f_c of the stress ratio it
+# cycled (no steady state by endTime, 10000 pseudo-time steps: this test run
+# against the library before the change; max |dU/dt| 300-2500
+# times the threshold); with the cohesive pressure it is steady in about 470
+# steps, and the tutorial's check (torque balance, band drift) passes
+granular_add_case(splitBottomCell.nonlocalWet splitBottomCell TIMEOUT 300
+    ARGS -geometry system/cellGeometry.quick -law sigma0.10 -nonlocal
+         -coefficients ${CMAKE_CURRENT_LIST_DIR}/nonlocalWetData/granularCoefficients.quick)
+
 # The split-bottom cell (issue 6), short variant: 2 mm cells, steady state,
 # torque balance, band shape, and serial vs mpirun -np 2
 granular_add_case(splitBottomCell splitBottomCell TIMEOUT 400 PROCESSORS 2
