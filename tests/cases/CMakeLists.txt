@@ -54,6 +54,10 @@ granular_add_case(inclinedPlane.refinement.fullLaw inclinedPlane LONG
 # its cosh solution on 20/40/80 cells (order of convergence), and g = g_loc
 # reproducing the local law
 granular_add_case(fluidityLayer fluidityLayer TIMEOUT 300)
+# the same layer wet (sigma 0.1, cohesion on): the fluidity of the dry stress
+# ratio mu_d = tau/(p + p_c) (cohesive pressure p_c = a f_c_max/d^2) against
+# the same cosh solution, and mu_d (p + p_c) = the full law's mu(I) p
+granular_add_case(fluidityLayer.wet fluidityLayer TIMEOUT 300 ARGS -sigma 0.1)
 
 # demCore fitnonlocal with the real continuum (issue 15, item 3): the
 # continuum's own widths at A = 0.3 (quick dry cell, 2 mm) as the target give
@@ -67,6 +71,17 @@ set_tests_properties(case.nonlocalFit.synthetic PROPERTIES LABELS cases TIMEOUT 
 # paper cell at 2 mm: the same R_c(z), W(z) within 0.05 d
 granular_add_case(splitBottomCell.benchmark splitBottomCell TIMEOUT 600
     ARGS -cellSize 0.002 -benchmark)
+
+# The nonlocal model in the wet quick cell (issue 15): the main job's quick
+# cell (system/cellGeometry.quick, 2 mm), sigma 0.1, its fitted coefficients
+# (nonlocalA 0.247): with cohesion as the factor f_c of the stress ratio it
+# cycled (no steady state by endTime, 10000 pseudo-time steps: this test run
+# against the library before the change; max |dU/dt| 300-2500
+# times the threshold); with the cohesive pressure it is steady in about 470
+# steps, and the tutorial's check (torque balance, band drift) passes
+granular_add_case(splitBottomCell.nonlocalWet splitBottomCell TIMEOUT 300
+    ARGS -geometry system/cellGeometry.quick -law sigma0.10 -nonlocal
+         -coefficients ${CMAKE_CURRENT_LIST_DIR}/nonlocalWetData/granularCoefficients.quick)
 
 # The split-bottom cell (issue 6), short variant: 2 mm cells, steady state,
 # torque balance, band shape, and serial vs mpirun -np 2
