@@ -1,0 +1,257 @@
+#!/usr/bin/python3
+"""Post-processing and checks of the slot silo (Allrun).
+
+    check.py CASE --out DIR [--wall-time S] [--outputs-only]
+    check.py --beverloo CSV RUN...      the Beverloo fit over the widths
+    check.py --mesh COARSE FINE         Q on DX and DX/2
+
+Outputs in DIR (the spec's, bin/siloDischarge.py's definitions):
+  discharge.csv  time,massInside,fillHeight: massInside [kg/m] = the sum of
+                 alpha rho_b V/DZ over the cells above the floor (cell
+                 centre y > 0; the receiving region below is not inside), fillHeight =
+                 massInside/(rho_b W_s)
+  summary.csv    quantity,value: discharge_rate's keys (dischargeRate,
+                 dischargeRateError, rateFirstHalf, rateSecondHalf,
+                 flatness, windowStart, windowEnd, windowSamples,
+                 outletWidth, m0), and siloWidth, fillHeight (H0), rhoBulk,
+                 meanDiameter, particleDensity, normalStiffness, endTime,
+                 snapshotInterval, wallTime, cellSize, cells, beverlooC
+                 (C at k = 1.5), massBalance, fillEnd
+  mass.csv       time,inside,below,outflow,balance: the mass balance (below)
+
+Checks (exit 1 on a failure):
+  1. The fill starts with rho_b W_s H0 per metre (H0 on a cell face):
+     |m(0)/(rho_b W_s H0) - 1| < 1e-6.
+  2. Mass: inside + below the floor + out through the outlet = initial, to
+     1 % of the initial mass at every sample. The outflow is the time
+     integral of the outlet patch's volume flux of granular phase (a
+     surfaceFieldValue function object, sum of alpha phi, every step),
+     independent of the cell sums.
+  3. The material leaves: at least 5 % discharged (the rate's window opens)
+     and the rate is positive.
+  4. Flat rate while the fill is high (Beverloo; Hagen 1852): the slopes
+     of the two halves of the window differ by less than 15 % of Q
+     (|flatness| < 0.15).
+  5. Q of the order of Beverloo's: C = Q/(rho_b sqrt(g) (D - k d)^(3/2))
+     with k = 1.5 lies in [0.3, 1.2]. Sources: the free-fall arch with
+     Janda et al.'s (Phys. Rev. Lett. 108 (2012) 248001) velocity profile
+     v(x) = sqrt(g D) sqrt(1 - (2x/D)^2) at the bulk density gives C =
+     pi/4 (k = 0), the uniform free-fall speed sqrt(g D) C = 1; quasi-2-D
+     experiments and DEM (Mankoc et al., Granular Matter 9 (2007) 407) and
+     the continuum mu(I) silo of Staron, Lagree & Popinet (Phys. Fluids 24
+     (2012) 103301) find Beverloo's law with k of 1 to 2 and C below these
+     bounds (the density at the outlet is below rho_b).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+import foamFields  # noqa: E402
+
+G = 9.81
+BEVERLOO_K = 1.5
+C_RANGE = (0.3, 1.2)
+FLATNESS_LIMIT = 0.15
+MASS_LIMIT = 0.01
+
+
+def project_bin():
+    top = os.environ.get("GRANULAR_PROJECT",
+                         os.path.join(HERE, "..", ".."))
+    return os.path.join(top, "bin")
+
+
+sys.path.insert(0, project_bin())
+import siloDischarge  # noqa: E402
+
+
+def read_summary(folder):
+    with open(os.path.join(folder, "summary.csv")) as f:
+        return {r["quantity"]: float(r["value"]) for r in csv.DictReader(f)}
+
+
+def outlet_flux(case):
+    """(times, volume flux of granular phase out of the outlet [m^3/s])
+    from the surfaceFieldValue function object outletFlux (every step)."""
+    base = os.path.join(case, "postProcessing", "outletFlux")
+    if not os.path.isdir(base):
+        raise RuntimeError("no %s: the controlDict's function object "
+                           "outletFlux did not run" % base)
+    t, q = [], []
+    for start in sorted(os.listdir(base), key=float):
+        with open(os.path.join(base, start, "surfaceFieldValue.dat")) as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                a, b = line.split()[:2]
+                t.append(float(a))
+                q.append(float(b))
+    return np.array(t), np.array(q)
+
+
+def analyse(case, out, wall, checks):
+    geo = foamFields.read_dict_scalars(os.path.join(case, "system",
+                                                    "geometry"))
+    mat = foamFields.read_dict_scalars(os.path.join(case, "constant",
+                                                    "material"))
+    W, D, H0, DZ = geo["WS"], geo["D"], geo["H0"], geo["DZ"]
+    rho_b, d = mat["RHO_BULK"], mat["D_PARTICLE"]
+    cy = foamFields.read_field(case, "0", "C")[:, 1]
+    n = len(cy)
+    area = foamFields.read_field(case, "0", "V", n)/DZ
+    above = cy > 0.0
+    times = foamFields.time_directories(case)
+    t, inside, below = [], [], []
+    for name in times:
+        alpha = foamFields.read_field(case, name, "alpha.granular", n)
+        t.append(float(name))
+        inside.append(rho_b*float((alpha*area)[above].sum()))
+        below.append(rho_b*float((alpha*area)[~above].sum()))
+    t, inside, below = np.array(t), np.array(inside), np.array(below)
+    fill = inside/(rho_b*W)
+    siloDischarge.write_discharge(out, list(t), list(inside), list(fill))
+
+    # the outflow: sum over the outlet faces of alpha phi [m^3/s], each
+    # step's value times its step (the value written at the step's end)
+    tf, qf = outlet_flux(case)
+    dt = np.diff(np.concatenate([[0.0], tf]))
+    cum = np.concatenate([[0.0], np.cumsum(qf*dt)])*rho_b/DZ
+    tcum = np.concatenate([[0.0], tf])
+    outflow = np.interp(t, tcum, cum)
+    m_initial = rho_b*W*H0
+    balance = (inside + below + outflow)/m_initial - 1.0
+    with open(os.path.join(out, "mass.csv"), "w") as f:
+        f.write("time,inside,below,outflow,balance\n")
+        for row in zip(t, inside, below, outflow, balance):
+            f.write("%.8g,%.8g,%.8g,%.8g,%.6g\n" % row)
+
+    try:
+        s = siloDischarge.discharge_rate(list(t), list(inside), D, H0)
+    except siloDischarge.DischargeError as e:
+        print("FAIL discharge rate: %s" % e)
+        return 1
+    q = s["dischargeRate"]
+    c_bev = q/(rho_b*math.sqrt(G)*(D - BEVERLOO_K*d)**1.5)
+    s.update(siloWidth=W, fillHeight=H0, rhoBulk=rho_b, meanDiameter=d,
+             particleDensity=mat["RHO_PARTICLE"],
+             normalStiffness=mat["K_NORMAL"], endTime=t[-1],
+             snapshotInterval=geo["WRITE_INTERVAL"], wallTime=wall,
+             cellSize=geo["DX"], cells=n, beverlooC=c_bev,
+             massBalance=float(np.max(np.abs(balance))), fillEnd=fill[-1])
+    siloDischarge.write_summary(out, s)
+
+    print("slot silo: W_s = %g m, D = %g m, H0 = %g m, %d cells (%g m),"
+          " rho_b = %g kg/m^3, d = %g m, %g s simulated, %g s wall"
+          % (W, D, H0, n, geo["DX"], rho_b, d, t[-1], wall))
+    print("  Q = %.4g +- %.2g kg/(m s) over t = %.3g .. %.3g s (%d samples),"
+          " halves %.4g / %.4g, flatness %+.3f; fill at the end %.4g m"
+          % (q, s["dischargeRateError"], s["windowStart"], s["windowEnd"],
+             s["windowSamples"], s["rateFirstHalf"], s["rateSecondHalf"],
+             s["flatness"], fill[-1]))
+    print("  Beverloo C at k = %g: %.3f" % (BEVERLOO_K, c_bev))
+    if not checks:
+        print("outputs in %s (no checks)" % out)
+        return 0
+    failures = 0
+
+    def verdict(ok, text):
+        nonlocal failures
+        failures += 0 if ok else 1
+        print("%s %s" % ("PASS" if ok else "FAIL", text))
+
+    e0 = inside[0]/m_initial - 1.0
+    verdict(abs(e0) < 1e-6, "initial fill %.6g kg/m = rho_b W_s H0 %.6g"
+            " (relative %.1e, limit 1e-6)" % (inside[0], m_initial, e0))
+    worst = float(np.max(np.abs(balance)))
+    verdict(worst < MASS_LIMIT, "mass: inside + below + out through the"
+            " outlet = initial within %.2e (limit %g); out at the end"
+            " %.4g kg/m" % (worst, MASS_LIMIT, outflow[-1]))
+    verdict(q > 0 and inside[-1] < 0.95*inside[0],
+            "the silo discharges: %.1f %% out at t = %g s"
+            % (100*(1 - inside[-1]/inside[0]), t[-1]))
+    verdict(abs(s["flatness"]) < FLATNESS_LIMIT,
+            "flat rate: |flatness| = %.3f (limit %g)"
+            % (abs(s["flatness"]), FLATNESS_LIMIT))
+    verdict(C_RANGE[0] <= c_bev <= C_RANGE[1],
+            "Q = %.4g kg/(m s) of Beverloo's order: C = %.3f at k = %g"
+            " (allowed %g .. %g)" % (q, c_bev, BEVERLOO_K, *C_RANGE))
+    print("check: %d failure(s); outputs in %s" % (failures, out))
+    return 1 if failures else 0
+
+
+def beverloo(csv_path, folders):
+    rows = sorted((read_summary(f) for f in folders),
+                  key=lambda r: r["outletWidth"])
+    with open(csv_path, "w") as f:
+        f.write("outletWidth,dischargeRate,dischargeRateError,flatness,"
+                "wallTime\n")
+        for r in rows:
+            f.write("%.6g,%.6g,%.4g,%.4g,%.4g\n" % (
+                r["outletWidth"], r["dischargeRate"],
+                r["dischargeRateError"], r["flatness"], r["wallTime"]))
+    D = [r["outletWidth"] for r in rows]
+    Q = [r["dischargeRate"] for r in rows]
+    print("slot silo, Q against the outlet width:")
+    for r in rows:
+        print("  D %5.1f mm (D/d %4.1f)  Q %.4g +- %.2g kg/(m s)  flatness"
+              " %+.3f  wall %.0f s" % (
+                  1e3*r["outletWidth"], r["outletWidth"]/r["meanDiameter"],
+                  r["dischargeRate"], r["dischargeRateError"], r["flatness"],
+                  r["wallTime"]))
+    try:
+        b = siloDischarge.beverloo_fit(D, Q, rows[0]["meanDiameter"],
+                                       rows[0]["rhoBulk"])
+    except siloDischarge.DischargeError as e:
+        print("FAIL Beverloo fit: %s" % e)
+        return 1
+    print("Beverloo: C = %.4g +- %.2g, k = %.3g +- %.2g (%d widths)"
+          % (b["C"], b["CError"], b["k"], b["kError"], b["widths"]))
+    with open(csv_path, "a") as f:
+        f.write("# Beverloo C = %.6g +- %.3g, k = %.6g +- %.3g\n"
+                % (b["C"], b["CError"], b["k"], b["kError"]))
+    ok = all(b2 > a2 for a2, b2 in zip(Q, Q[1:]))
+    print("%s Q grows with D" % ("PASS" if ok else "FAIL"))
+    return 0 if ok else 1
+
+
+def mesh_study(coarse, fine):
+    c, f = read_summary(coarse), read_summary(fine)
+    change = (c["dischargeRate"] - f["dischargeRate"])/f["dischargeRate"]
+    print("mesh study D = %g m: cells %g -> %g m (%d -> %d cells)"
+          % (c["outletWidth"], c["cellSize"], f["cellSize"], c["cells"],
+             f["cells"]))
+    print("  Q %.4g +- %.2g -> %.4g +- %.2g kg/(m s): change %+.2f %%;"
+          " wall %.0f -> %.0f s" % (
+              c["dischargeRate"], c["dischargeRateError"],
+              f["dischargeRate"], f["dischargeRateError"], 100*change,
+              c["wallTime"], f["wallTime"]))
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case", nargs="?", default=".")
+    ap.add_argument("--out")
+    ap.add_argument("--wall-time", type=float, default=float("nan"))
+    ap.add_argument("--outputs-only", action="store_true")
+    ap.add_argument("--beverloo", nargs="+", metavar=("CSV", "RUN"))
+    ap.add_argument("--mesh", nargs=2, metavar=("COARSE", "FINE"))
+    a = ap.parse_args()
+    if a.beverloo:
+        return beverloo(a.beverloo[0], a.beverloo[1:])
+    if a.mesh:
+        return mesh_study(*a.mesh)
+    if not a.out:
+        ap.error("give --out (or --beverloo / --mesh)")
+    os.makedirs(a.out, exist_ok=True)
+    return analyse(a.case, a.out, a.wall_time, not a.outputs_only)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
