@@ -98,3 +98,15 @@ granular_add_case(columnCollapse.parallel columnCollapse LONG TIMEOUT 1800
 # cohesive: the runout falls as the global Bond number grows
 granular_add_case(columnCollapse.bond columnCollapse LONG TIMEOUT 3600
     ARGS bond -aspect 0.5 -cellSize 5e-3)
+# The slot silo (issue 14): granularInterFoam, the generalized law (appendix
+# coefficients, every correction on), D = 14 mm, 2 mm cells, 0.5 s: initial
+# mass, inside + below + out = initial, a flat rate, Q below Torricelli's and
+# of Beverloo's order
+granular_add_case(silo.short silo TIMEOUT 900
+    ARGS -outletWidth 0.014 -cellSize 2e-3 -maxTime 0.5)
+# Full variants: five outlet widths (8 to 20 mm) and the Beverloo fit; Q on
+# halving the cells at D = 14 mm
+granular_add_case(silo.sweep silo LONG TIMEOUT 5400
+    ARGS sweep -cellSize 2e-3)
+granular_add_case(silo.mesh silo LONG TIMEOUT 5400
+    ARGS mesh -outletWidth 0.014 -cellSize 2e-3 -maxTime 0.6)

@@ -23,8 +23,18 @@
    (a few grains of the dense material still rattle in the bed's gaps and a
    few thrown ahead bounce on: restitution about 0.9, mu_p = 0.01).
 6. The plots exist.
+The slot silo's cases (silo_D<D>mm, bin/transferSilo.py) instead:
+S1. the rows dischargeRate, dischargeRateError, flatness, fillHeight,
+    wallTime; each value equal to its summary.csv's (DEM: DIR/<case>/dem,
+    continuum: .../outputs) and relativeDifference recomputed, to 1e-5.
+S2. The same mass: the continuum's first massInside sample (m0) equals the
+    DEM's to 1e-3 (the continuum fills rho_b W_s H0 with the DEM's rho_b and
+    H0 = m0/(rho_b W_s)).
+S3. Both discharge: rates > 0 with an error below 10 % of the rate.
+S4. The plot exists.
 With --acceptance (the full comparison, ./Alltest --full): issue 14's
-acceptance, continuum runout and final height within 10 % of the DEM.
+acceptance, continuum runout and final height within 10 % of the DEM, the
+continuum's discharge rate within 15 % of the DEM's.
 """
 import argparse
 import csv
@@ -47,6 +57,48 @@ def summary(folder):
         return {r["quantity"]: float(r["value"]) for r in csv.DictReader(f)}
 
 
+def check_row(case, q, row, dem, cont):
+    """A summary.csv row against the two summaries it comes from: both
+    values to 1e-6 and relativeDifference = (continuum - dem)/dem to 1e-5."""
+    a, b = float(row["dem"]), float(row["continuum"])
+    ok = (math.isclose(a, dem[q], rel_tol=1e-6, abs_tol=1e-12)
+          and math.isclose(b, cont[q], rel_tol=1e-6, abs_tol=1e-12)
+          and math.isclose(float(row["relativeDifference"]),
+                           (cont[q] - dem[q])/dem[q], rel_tol=1e-5,
+                           abs_tol=1e-7))
+    verdict(ok, "%s %s: DEM %.5g, continuum %.5g, relative difference %s"
+            " = (continuum - DEM)/DEM" % (case, q, dem[q], cont[q],
+                                         row["relativeDifference"]))
+
+
+SILO_ROWS = ["dischargeRate", "dischargeRateError", "flatness", "fillHeight",
+             "wallTime"]
+
+
+def check_silo(case, own, where, acceptance):
+    """S1-S4 (and the acceptance) of a silo case."""
+    verdict(all(q in own for q in SILO_ROWS),
+            "%s has the rows %s" % (case, ", ".join(SILO_ROWS)))
+    dem, cont = summary(where["dem"]), summary(where["continuum"])
+    for q in SILO_ROWS:
+        if q in own:
+            check_row(case, q, own[q], dem, cont)
+    dm = cont["m0"]/dem["m0"] - 1
+    verdict(abs(dm) < 1e-3, "%s same mass: m0 DEM %.5g, continuum %.5g kg/m"
+            " (%.1e, limit 1e-3)" % (case, dem["m0"], cont["m0"], dm))
+    for who, s in (("DEM", dem), ("continuum", cont)):
+        q, e = s["dischargeRate"], s["dischargeRateError"]
+        verdict(q > 0 and e < 0.1*q, "%s %s discharges: Q = %.4g +- %.2g"
+                " kg/(m s) (error limit 10 %%), flatness %+.3f"
+                % (case, who, q, e, s["flatness"]))
+    verdict(os.path.exists(where["plot"]), "%s plot %s" % (case,
+                                                         where["plot"]))
+    if acceptance and "dischargeRate" in own:
+        rel = float(own["dischargeRate"]["relativeDifference"])
+        verdict(abs(rel) <= 0.15, "%s acceptance: continuum dischargeRate"
+                " within 15 %% of the DEM (%+.1f %%)" % (case, 100*rel))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
@@ -60,27 +112,21 @@ def main():
         rows = list(csv.DictReader(f))
     cases = sorted(set(r["case"] for r in rows))
     verdict(len(cases) > 0, "cases: %s" % ", ".join(cases))
+    with open(os.path.join(args.out, "cases.csv")) as f:
+        where = {r["case"]: r for r in csv.DictReader(f)}
     for case in cases:
         own = {r["quantity"]: r for r in rows if r["case"] == case}
+        if case.startswith("silo_"):
+            check_silo(case, own, where[case], args.acceptance)
+            continue
         need = ["runout", "finalHeight", "finalFront", "H0", "wallTime"]
         verdict(all(q in own for q in need),
                 "%s has the rows %s" % (case, ", ".join(need)))
         # the folders (cases.csv of transferComparison)
-        with open(os.path.join(args.out, "cases.csv")) as f:
-            where = {r["case"]: r for r in csv.DictReader(f)}
         dem_dir, cont_dir = where[case]["dem"], where[case]["continuum"]
         dem, cont = summary(dem_dir), summary(cont_dir)
         for q in ("runout", "finalHeight", "finalFront"):
-            r = own[q]
-            a, b = float(r["dem"]), float(r["continuum"])
-            ok = (math.isclose(a, dem[q], rel_tol=1e-6)
-                  and math.isclose(b, cont[q], rel_tol=1e-6)
-                  and math.isclose(float(r["relativeDifference"]),
-                                   (cont[q] - dem[q])/dem[q], rel_tol=1e-5,
-                                   abs_tol=1e-7))
-            verdict(ok, "%s %s: DEM %.5g, continuum %.5g, relative difference"
-                    " %s = (continuum - DEM)/DEM" % (case, q, dem[q], cont[q],
-                                                    r["relativeDifference"]))
+            check_row(case, q, own[q], dem, cont)
         dH = float(own["H0"]["relativeDifference"])
         verdict(abs(dH) < 1e-3, "%s same mass: H0 (area/L0) differs by %.1e"
                 " (limit 1e-3)" % (case, dH))
