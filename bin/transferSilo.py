@@ -53,9 +53,11 @@ def parse_widths(text):
         except ValueError:
             raise SiloError("--silo '%s': give outlet widths in m separated "
                             "by commas (e.g. 0.014,0.02) or 'none'" % text)
-        if not 0.0 < w < 0.06/3 + 1e-12:
-            raise SiloError("--silo: outlet width %g m: allowed 0 < D <= "
-                            "W_s/3 = 0.02 m (the spec: W_s/D >= 3)" % w)
+        # (W_s/D >= 3 is checked by the continuum's Allrun against the
+        # DEM's W_s)
+        if not 0.0 < w < 0.1:
+            raise SiloError("--silo: outlet width %g m: allowed 0 < D < 0.1"
+                            " m" % w)
         widths.append(w)
     return widths
 
@@ -113,8 +115,8 @@ def continuum_case(folder, dem, coefficients, cell):
     case = os.path.join(folder, "silo")
     shutil.copytree(os.path.join(TOP, "tutorials", "silo"), case,
                     ignore=shutil.ignore_patterns(
-                        "results", "log.*", "[0-9]*", "processor*",
-                        "postProcessing", "polyMesh"))
+                        "results", "log.*", "0", "0.[0-9]*", "[1-9]*",
+                        "processor*", "postProcessing", "polyMesh"))
     # the DEM's geometry and material; the run as long as the DEM's, sampled
     # as often
     args = ["-law", "generalized",
