@@ -16,7 +16,8 @@ Outputs in DIR (the spec's, bin/siloDischarge.py's definitions):
                  outletWidth, m0), and siloWidth, fillHeight (H0), rhoBulk,
                  meanDiameter, particleDensity, normalStiffness, endTime,
                  snapshotInterval, wallTime, cellSize, cells, beverlooC
-                 (C at k = 1.5), massBalance, fillEnd
+                 (C at k = 0, check 6), beverlooC15 (at k = 1.5),
+                 massBalance, fillEnd
   mass.csv       time,inside,below,outflow,balance: the mass balance (below)
 
 Checks (exit 1 on a failure):
@@ -37,8 +38,11 @@ Checks (exit 1 on a failure):
      Q_T = rho_b D sqrt(2 g H0) (no contraction), the analytic upper bound
      of a material without friction.
   6. Q of the order of Beverloo's: C = Q/(rho_b sqrt(g) (D - k d)^(3/2))
-     at k = 1.5 lies in [0.3, 3], an order of magnitude around the C of
-     real grains: C varies by up to a factor of 2 between materials about
+     at k = 0 lies in [0.3, 3]. CHOICE k = 0: Beverloo's k d is the empty
+     annulus of grains at the orifice's edge, a length the continuum does
+     not have (its sweep fits k = 0 within errors: README); C at k = 1.5
+     is reported (beverlooC15). The range is an order of magnitude around
+     the C of real grains: C varies by up to a factor of 2 between materials about
      C ~ 0.6 (Nedderman, Statics and Kinematics of Granular Materials,
      1992, as quoted by Madrid, Darias & Pugnaloni, Powders & Grains
      2017, arXiv:1611.05277), k ~ 1.5; the free-fall arch with the
@@ -63,7 +67,8 @@ sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 import foamFields  # noqa: E402
 
 G = 9.81
-BEVERLOO_K = 1.5
+BEVERLOO_K = 0.0
+REPORTED_K = 1.5
 C_RANGE = (0.3, 3.0)
 FLATNESS_LIMIT = 0.15
 MASS_LIMIT = 0.01
@@ -146,11 +151,13 @@ def analyse(case, out, wall, checks):
         return 1
     q = s["dischargeRate"]
     c_bev = q/(rho_b*math.sqrt(G)*(D - BEVERLOO_K*d)**1.5)
+    c_15 = q/(rho_b*math.sqrt(G)*max(D - REPORTED_K*d, 1e-12)**1.5)
     s.update(siloWidth=W, fillHeight=H0, rhoBulk=rho_b, meanDiameter=d,
              particleDensity=mat["RHO_PARTICLE"],
              normalStiffness=mat["K_NORMAL"], endTime=t[-1],
              snapshotInterval=geo["WRITE_INTERVAL"], wallTime=wall,
              cellSize=geo["DX"], cells=n, beverlooC=c_bev,
+             beverlooC15=c_15,
              massBalance=float(np.max(np.abs(balance))), fillEnd=fill[-1])
     siloDischarge.write_summary(out, s)
 
@@ -162,7 +169,8 @@ def analyse(case, out, wall, checks):
           % (q, s["dischargeRateError"], s["windowStart"], s["windowEnd"],
              s["windowSamples"], s["rateFirstHalf"], s["rateSecondHalf"],
              s["flatness"], fill[-1]))
-    print("  Beverloo C at k = %g: %.3f" % (BEVERLOO_K, c_bev))
+    print("  Beverloo C at k = %g: %.3f, at k = %g: %.3f"
+          % (BEVERLOO_K, c_bev, REPORTED_K, c_15))
     if not checks:
         print("outputs in %s (no checks)" % out)
         return 0
