@@ -62,6 +62,12 @@ def parse_widths(text):
     return widths
 
 
+def dem_available():
+    """The DEM silo's configuration and outputs script exist."""
+    return (os.path.exists(os.path.join(TOP, "demCore", "cases", "silo.toml"))
+            and os.path.exists(os.path.join(TOP, "bin", "demSilo.py")))
+
+
 def dem_config(width, folder):
     """demCore/cases/silo.toml with geometry.outletWidth = width, written to
     folder/silo.toml (the shipped file is used as it is for its own
