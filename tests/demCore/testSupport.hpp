@@ -1,9 +1,16 @@
 #pragma once
 // Helpers shared by the demCore suites: small systems built in code.
+#include "demcore/Run.hpp"
+#include "demcore/core/Error.hpp"
 #include "demcore/geometry/PeriodicBox.hpp"
+#include "demcore/io/Config.hpp"
 #include "demcore/sim/System.hpp"
 #include <cmath>
+#include <filesystem>
+#include <initializer_list>
 #include <memory>
+#include <ostream>
+#include <string>
 
 namespace demcore::test
 {
@@ -38,6 +45,39 @@ inline System makeBoxSystem(ParticleSet p, const Vec3& L, bool bottomWall, const
     s.skin = skin;
     s.threads = threads;
     return System(std::move(p), std::make_shared<PeriodicBox>(L, bottomWall), law, law, s);
+}
+
+//- The ConfigError text of a configuration read as "bad.toml", or
+//  "(accepted)"
+inline std::string configError(const std::string& text)
+{
+    try
+    {
+        parseConfig(text, "bad.toml");
+    }
+    catch (const ConfigError& e)
+    {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+//- Does text hold every one of the parts?
+inline bool mentionsAll(const std::string& text, std::initializer_list<const char*> parts)
+{
+    for (const char* part : parts)
+        if (text.find(part) == std::string::npos) return false;
+    return true;
+}
+
+//- runParameters into a fresh folder dir, its log into log, no progress
+inline RunSummary runQuietly(const Parameters& p, const std::string& dir, std::ostream& log)
+{
+    std::filesystem::remove_all(dir);
+    RunOptions o;
+    o.out = &log;
+    o.progress = -1;
+    return runParameters(p, dir, o, ".");
 }
 
 } // namespace demcore::test

@@ -22,3 +22,9 @@ add_test(NAME transfer.siloDischarge
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/testSiloDischarge.py)
 set_tests_properties(transfer.siloDischarge PROPERTIES
     LABELS transfer TIMEOUT 60)
+# bin/demSilo.py (the DEM silo's discharge.csv and summary.csv) against hand
+# computations on a synthetic run (about 1 s)
+add_test(NAME transfer.demSiloOutputs
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/testDemSilo.py)
+set_tests_properties(transfer.demSiloOutputs PROPERTIES
+    LABELS transfer TIMEOUT 60)

@@ -63,14 +63,14 @@ const std::vector<ConfigKey>& configKeys()
         {"run", "seed", &P::seed, 0, 4.6e18, false, false, "", "", "random seed of the preparation (diameters, insertion)"},
         {"run", "logInterval", &P::logInterval, 0, inf, true, true, "", "wall s", "time between log lines when not on a terminal"},
         {"run", "vtkInterval", &P::vtkInterval, 0, inf, false, true, "", "s", "time between VTK files for ParaView; 0: none"},
-        {"geometry", "type", &P::geometry, 0, 0, false, false, "splitBottom|periodicBox|collapse", "", "the split-bottom ring shear cell (wedge), a periodic box, or the column-collapse slab"},
+        {"geometry", "type", &P::geometry, 0, 0, false, false, "splitBottom|periodicBox|collapse|silo", "", "the split-bottom ring shear cell (wedge), a periodic box, the column-collapse slab, or the slot silo"},
         {"geometry", "innerRadius", &P::innerRadius, 0, inf, false, true, "", "m", "R_i, fixed inner cylinder"},
         {"geometry", "outerRadius", &P::outerRadius, 0, inf, true, true, "", "m", "R_o, rotating outer cylinder"},
         {"geometry", "splitRadius", &P::splitRadius, 0, inf, true, true, "", "m", "R_s, the bottom rotates where r > R_s"},
         {"geometry", "wedgeAngle", &P::wedgeAngle, 0, 360, true, false, "", "deg", "simulated wedge (rotational periodicity); must divide 360"},
         {"geometry", "rotationRate", &P::rotationRate, -100, 100, false, false, "", "rev/s", "Omega of the outer cylinder and outer bottom ring"},
-        {"geometry", "fillHeight", &P::fillHeight, 0, inf, true, true, "", "m", "height of the settled packing above z = 0 (wall layer included; collapse: the column H0, bed included)"},
-        {"geometry", "walls", &P::walls, 0, 0, false, false, "rough|smooth", "", "rough: layers of fixed particles from the settled packing (collapse: a bed of fixed particles on the floor); smooth: geometric walls with wallFriction"},
+        {"geometry", "fillHeight", &P::fillHeight, 0, inf, true, true, "", "m", "height of the settled packing above z = 0 (wall layer included; collapse: the column H0, silo: the fill, bed included)"},
+        {"geometry", "walls", &P::walls, 0, 0, false, false, "rough|smooth", "", "rough: layers of fixed particles from the settled packing (collapse, silo: a bed of fixed particles on the floor, the silo's not over the slot); smooth: geometric walls with wallFriction"},
         {"geometry", "wallLayerThickness", &P::wallLayerThickness, 0.5, 5, false, false, "", "mean diameters", "particles whose centre is this close to a backing wall are fixed (rough walls)"},
         {"geometry", "wallFriction", &P::wallFriction, 0, 10, false, false, "", "", "sliding friction of the smooth (backing) walls"},
         {"geometry", "boxLengthX", &P::boxLengthX, 0, inf, true, true, "", "m", "periodic box: length in x"},
@@ -78,7 +78,10 @@ const std::vector<ConfigKey>& configKeys()
         {"geometry", "boxBottomWall", &P::boxBottomWall, 0, 0, false, false, "", "", "periodic box: flat wall at z = 0 (else periodic in z, height fillHeight)"},
         {"geometry", "columnLength", &P::columnLength, 0, inf, true, true, "", "m", "collapse: L0, the column's length behind the gate (x = L0, removed at t = 0)"},
         {"geometry", "slabLength", &P::slabLength, 0, inf, true, true, "", "m", "collapse: length of the slab (end wall at x = slabLength)"},
-        {"geometry", "slabDepth", &P::slabDepth, 0, inf, true, true, "", "m", "collapse: depth of the slab, periodic in y"},
+        {"geometry", "slabDepth", &P::slabDepth, 0, inf, true, true, "", "m", "collapse, silo: depth of the slab, periodic in y"},
+        {"geometry", "siloWidth", &P::siloWidth, 0, inf, true, true, "", "m", "silo: W_s, the side walls at x = 0 and x = siloWidth"},
+        {"geometry", "outletWidth", &P::outletWidth, 0, inf, true, true, "", "m", "silo: D, the width of the slot in the floor z = 0, centred at x = siloWidth/2 (closed while filling, open from t = 0)"},
+        {"geometry", "removalDepth", &P::removalDepth, 0.5, 100, false, false, "", "mean diameters", "silo: a discharged particle this far below the floor is parked far below (frozen)"},
         {"particles", "meanDiameter", &P::meanDiameter, 0, 1, true, true, "", "m", "mean of the uniform diameter distribution"},
         {"particles", "diameterRatio", &P::diameterRatio, 0, 1, true, false, "", "", "d_min/d_max"},
         {"particles", "density", &P::density, 0, inf, true, true, "", "kg/m^3", "particle density"},
@@ -220,6 +223,17 @@ void validate(const Parameters& p)
     {
         throw ConfigError(f, key, number(v), allowed);
     };
+    // the collapse slab's and the silo's: the y period and the fill
+    auto slabAndFill = [&](const std::string& fill)
+    {
+        const double dmax = p.maxDiameter();
+        if (!(p.slabDepth > 3.0*dmax))
+            fail("geometry.slabDepth", p.slabDepth, "must exceed 3 d_max = " + number(3.0*dmax)
+                 + " m (the y period must hold two neighbour ranges)");
+        if (!(p.fillHeight > 3.0*p.meanDiameter))
+            fail("geometry.fillHeight", p.fillHeight, "must exceed 3 mean diameters = "
+                 + number(3.0*p.meanDiameter) + " m (the bed and a " + fill + " above it)");
+    };
     if (p.geometry == "splitBottom")
     {
         if (!(p.innerRadius < p.splitRadius))
@@ -244,12 +258,22 @@ void validate(const Parameters& p)
         if (!(p.slabLength > p.columnLength + 4.0*dmax))
             fail("geometry.slabLength", p.slabLength, "must exceed geometry.columnLength + 4 d_max = "
                  + number(p.columnLength + 4.0*dmax) + " m (room for the flow)");
-        if (!(p.slabDepth > 3.0*dmax))
-            fail("geometry.slabDepth", p.slabDepth, "must exceed 3 d_max = " + number(3.0*dmax)
-                 + " m (the y period must hold two neighbour ranges)");
-        if (!(p.fillHeight > 3.0*p.meanDiameter))
-            fail("geometry.fillHeight", p.fillHeight, "must exceed 3 mean diameters = "
-                 + number(3.0*p.meanDiameter) + " m (the bed and a column above it)");
+        slabAndFill("column");
+    }
+    else if (p.geometry == "silo")
+    {
+        // (the slot silo, issue 14: the outlet at least 2 d_max wide, and a
+        // floor of at least d_max on each side of it)
+        const double dmax = p.maxDiameter();
+        if (!(p.siloWidth > 8.0*dmax))
+            fail("geometry.siloWidth", p.siloWidth, "must exceed 8 d_max = " + number(8.0*dmax) + " m");
+        if (!(p.outletWidth >= 2.0*dmax))
+            fail("geometry.outletWidth", p.outletWidth, "must be >= 2 d_max = " + number(2.0*dmax)
+                 + " m (a narrower slot passes single grains or none)");
+        if (!(p.outletWidth <= p.siloWidth - 2.0*dmax))
+            fail("geometry.outletWidth", p.outletWidth, "must be <= geometry.siloWidth - 2 d_max = "
+                 + number(p.siloWidth - 2.0*dmax) + " m (a floor of d_max on each side of the slot)");
+        slabAndFill("fill");
     }
     else
     {

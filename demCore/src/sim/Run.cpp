@@ -5,6 +5,7 @@
 #include "demcore/io/Progress.hpp"
 #include "demcore/io/SnapshotWriter.hpp"
 #include "demcore/io/VtkWriter.hpp"
+#include "demcore/geometry/SlotSilo.hpp"
 #include "demcore/sim/Preparation.hpp"
 #include "demcore/sim/Setup.hpp"
 #include <chrono>
@@ -300,10 +301,15 @@ RunSummary runParameters(const Parameters& pIn, const std::string& runDir, const
 
     std::int64_t stepsHere = 0;
     bool killed = false;
+    // the slot silo parks its discharged particles every 50 steps (on the
+    // global step count: a resumed run parks on the same steps)
+    const auto* silo = dynamic_cast<const SlotSilo*>(&sys.domain());
     while (sys.time() < p.duration - eps)
     {
         sys.step();
         ++stepsHere;
+        if (silo && sys.stepCount() % 50 == 0 && silo->parkDischarged(sys.particles()) > 0)
+            sys.requestRebuild();
         outputs();
         if (sys.time() >= clock.nextCheckpointTime - eps)
         {

@@ -2,6 +2,7 @@
 #include "demcore/geometry/CollapseSlab.hpp"
 #include "demcore/geometry/PeriodicBox.hpp"
 #include "demcore/geometry/SplitBottomWedge.hpp"
+#include "demcore/geometry/SlotSilo.hpp"
 #include "demcore/core/Error.hpp"
 #include <cmath>
 #include <sstream>
@@ -22,6 +23,9 @@ std::shared_ptr<Domain> makeDomain(const Parameters& p, bool still)
                                                   still ? 0.0 : rotationRateRad(p));
     if (p.geometry == "collapse") // the gate stands while the column settles
         return std::make_shared<CollapseSlab>(p.slabLength, p.slabDepth, p.columnLength, still);
+    if (p.geometry == "silo") // the outlet is closed while the silo is filled and settles
+        return std::make_shared<SlotSilo>(p.siloWidth, p.slabDepth, p.outletWidth, !still,
+                                          p.removalDepth*p.meanDiameter, p.maxDiameter());
     const double lz = p.boxBottomWall ? 1.0 : p.fillHeight;
     return std::make_shared<PeriodicBox>(Vec3{p.boxLengthX, p.boxLengthY, lz}, p.boxBottomWall);
 }

@@ -9,12 +9,14 @@
 #include "demcore/io/Config.hpp"
 #include "demcore/sim/Preparation.hpp"
 #include "demcore/sim/Setup.hpp"
+#include "../testSupport.hpp"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 using namespace demcore;
+using demcore::test::configError;
 
 namespace
 {
@@ -25,19 +27,6 @@ const char* smallCollapse =
     "[run]\nduration = 0.25\nsnapshotInterval = 0.05\nthreads = 1\n";
 
 void quiet(const std::string&) {}
-
-std::string configError(const std::string& text)
-{
-    try
-    {
-        parseConfig(text, "bad.toml");
-    }
-    catch (const ConfigError& e)
-    {
-        return e.what();
-    }
-    return "(accepted)";
-}
 } // namespace
 
 TEST(CollapseSlab, PeriodicInYOnly)
@@ -198,13 +187,8 @@ TEST(CollapseSlab, ColumnFilledBehindTheGateSpreadsOnceItIsGone)
         EXPECT_GT(front, p.columnLength + 2.0*p.meanDiameter);
     }
     // the same through the program's run (snapshots of the three walls)
-    const std::string dir = std::string(DEMCORE_TEST_TMP) + "/collapseRun";
-    std::filesystem::remove_all(dir);
     std::ostringstream log;
-    RunOptions o;
-    o.out = &log;
-    o.progress = -1;
-    const RunSummary sum = runParameters(p, dir, o, ".");
+    const RunSummary sum = test::runQuietly(p, std::string(DEMCORE_TEST_TMP) + "/collapseRun", log);
     ASSERT_TRUE(sum.completed);
     EXPECT_EQ(sum.particles, s.size());
     EXPECT_NE(log.str().find("gate removed"), std::string::npos) << log.str();

@@ -45,6 +45,9 @@ struct Parameters
     double columnLength = 0.08;
     double slabLength = 0.4;
     double slabDepth = 0.01;
+    double siloWidth = 0.06;     //!< slot silo (issue 14): W_s
+    double outletWidth = 0.014;  //!< slot silo: D
+    double removalDepth = 3.0;   //!< slot silo: parking below this many mean diameters under the floor
     // [particles]
     double meanDiameter = 2.2e-3;
     double diameterRatio = 0.5;

@@ -16,6 +16,9 @@
 // bed (CollapseSlab::roughBed, kind 1) is placed on the floor and the
 // lattice starts above it; steps 1-3 fill the column behind the closed gate
 // (x <= columnLength); step 4 does not apply. The run's domain has no gate.
+// The slot silo (geometry.type = "silo"): the same, with the bed less the
+// spheres over the slot (SlotSilo::roughFloor), filled over the closed
+// outlet (the whole floor); the run's domain has the slot open.
 // The packing file (HDF5) keeps positions, radii and kinds, with the keys
 // that made it; it can be reused by runs that share those keys.
 #include "demcore/io/Config.hpp"
