@@ -28,3 +28,12 @@ add_test(NAME transfer.demSiloOutputs
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/testDemSilo.py)
 set_tests_properties(transfer.demSiloOutputs PROPERTIES
     LABELS transfer TIMEOUT 60)
+# The slot silo alone at three outlet widths (11, 14, 20 mm), DEM and continuum
+# (bin/transferSilo.py), with issue 14's acceptance: the continuum's rate
+# within 15 % of the DEM's (FAILS today: +48 to +83 %, README)
+add_test(NAME transfer.silo
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
+            ${CMAKE_CURRENT_BINARY_DIR}/silo --acceptance --
+            --cases none --silo 0.011,0.014,0.02)
+set_tests_properties(transfer.silo PROPERTIES
+    LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
