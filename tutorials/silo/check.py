@@ -52,7 +52,7 @@ Checks (exit 1 on a failure):
      103301) recovers Beverloo's scaling with mu(I) and moves towards the
      viscous clepsydra as the friction is lowered; the project's law (mu_o
      0.16, f_g and f_q lower it further at the outlet) sits at the fast
-     end (C about 2 measured, README).
+     end (C = 1.41 +- 0.02, k = -0.2 over D = 8-20 mm: tutorials/README.md).
 """
 import argparse
 import csv
