@@ -180,7 +180,7 @@ TEST(SlotSilo, DischargedParticlesAreParkedFarBelow)
     EXPECT_EQ(s.parkDischarged(p), 1u);
     EXPECT_NEAR(p.x[1].x, 1.5*a, 1e-15);
     EXPECT_NEAR(p.x[1].z, p.x[0].z, 1e-15);
-    // the sites: 20 per row (60 mm / 3.08 mm), 3 rows per layer (10 mm),
+    // the sites: 19 per row (60 mm / 3.08 mm), 3 rows per layer (10 mm),
     // all a apart, inside the slab's y period, below parkTop
     const std::size_t nx = std::size_t(0.06/a), ny = std::size_t(0.01/a);
     ASSERT_EQ(nx, 19u);
