@@ -280,3 +280,50 @@ TEST(SlotSilo, SmallSiloFilledOverTheClosedOutletEmptiesThroughIt)
     EXPECT_GT(parked, 20u);
     EXPECT_EQ(inside1 + parked + between, fill);
 }
+
+TEST(SlotSilo, KilledAndResumedRunParksAsTheUninterruptedOne)
+{
+    // stopped at 0.13 s (no final checkpoint), resumed from the checkpoint
+    // at 0.1 s: grains were parked before it and are parked after it; the
+    // end state equals the uninterrupted run's bit for bit (the next site
+    // is counted from the parked particles, parking on the global steps)
+    Parameters p = parseConfig(smallSilo, "small.toml");
+    p.duration = 0.2;
+    p.checkpointInterval = 0.1;
+    const std::string base = std::string(DEMCORE_TEST_TMP) + "/siloResume";
+    std::ostringstream log;
+    const RunSummary a = test::runQuietly(p, base + "/a", log);
+    ASSERT_TRUE(a.completed);
+    p.packing = base + "/a/packing.h5";
+    std::filesystem::remove_all(base + "/b");
+    RunOptions o;
+    o.out = &log;
+    o.progress = -1;
+    RunOptions kill = o;
+    kill.stopAfterSteps = std::int64_t(0.13/timeStepFor(p).dt);
+    ASSERT_FALSE(runParameters(p, base + "/b", kill).completed);
+    const RunSummary b = runParameters(p, base + "/b", o);
+    ASSERT_TRUE(b.resumed);
+    ASSERT_TRUE(b.completed);
+    auto state = [](const std::string& dir, std::vector<Vec3>& x, std::vector<std::int8_t>& kind)
+    {
+        h5::Handle f = h5::openFile(dir + "/checkpoint.h5", false);
+        h5::Handle g = h5::openGroup(f, "particles");
+        h5::read(g, "position", x);
+        h5::read(g, "kind", kind);
+    };
+    std::vector<Vec3> xa, xb;
+    std::vector<std::int8_t> ka, kb;
+    state(base + "/a", xa, ka);
+    state(base + "/b", xb, kb);
+    ASSERT_EQ(xa.size(), xb.size());
+    const SlotSilo& silo = dynamic_cast<const SlotSilo&>(*makeDomain(p, false));
+    std::size_t parked = 0;
+    for (std::size_t i = 0; i < xa.size(); ++i)
+    {
+        EXPECT_EQ(int(ka[i]), int(kb[i])) << "particle " << i;
+        for (int d = 0; d < 3; ++d) EXPECT_EQ(xa[i][d], xb[i][d]) << "particle " << i;
+        parked += xa[i].z <= silo.parkTop() + 1e-12;
+    }
+    EXPECT_GT(parked, 10u);
+}
