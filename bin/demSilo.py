@@ -28,8 +28,8 @@ Outputs in --out (default RUN/silo): discharge.csv (time,massInside,
 fillHeight) and summary.csv (quantity,value: discharge_rate's keys, then
 siloWidth, outletWidth, fillHeight (H0), rhoBulk, packingFraction,
 meanDiameter, particleDensity, normalStiffness, slabDepth, endTime,
-snapshotInterval, wallTime (the run's, from log.txt's last "completed"
-line, preparation included), freeParticles). --rates appends the row
+snapshotInterval, wallTime (the run's, the largest of log.txt's "completed"
+lines, preparation included), freeParticles). --rates appends the row
 outletWidth,dischargeRate,dischargeRateError,flatness,wallTime to RATES.csv
 (written with its header when new), the input of `bin/siloDischarge.py
 beverloo`.
@@ -50,17 +50,21 @@ import siloDischarge  # noqa: E402
 
 
 def run_wall_time(run):
-    """The wall seconds of the run's last 'completed at t = ...' log line."""
+    """The wall seconds of the run: the largest of its 'completed at t =
+    ... s wall' log lines (a finished run that is run again only resumes
+    its last checkpoint and logs a second 'completed' line of about 0 s, as
+    bin/transferComparison's dem_wall_time for the collapse)."""
     path = os.path.join(run, "log.txt")
     try:
         with open(path) as f:
             lines = f.read().splitlines()
     except OSError as e:
         raise RuntimeError("cannot read %s: %s" % (path, e))
-    for line in reversed(lines):
-        m = re.search(r"completed at t = \S+ s, .* ([0-9.eE+-]+) s wall", line)
-        if m:
-            return float(m.group(1))
+    walls = [float(m.group(1)) for m in (
+        re.search(r"completed at t = \S+ s, .* ([0-9.eE+-]+) s wall", line)
+        for line in lines) if m]
+    if walls:
+        return max(walls)
     raise RuntimeError("%s: no line 'completed at t = ... s wall' (the run "
                        "has not finished)" % path)
 
