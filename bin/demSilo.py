@@ -117,6 +117,52 @@ def analyse(run, out=None):
     return summary, out
 
 
+def outlet_state(run, t0, t1):
+    """The DEM's state in the outlet, averaged over the snapshots with t0 <=
+    t <= t1: the free spheres whose centres lie over the slot (|x - W_s/2|
+    < D/2) within half a mean diameter d of the floor's plane (|z| < d/2).
+    Returns solidFraction (their volume over D W d, W the slab depth),
+    meanFallSpeed (the mean of -v_z over them [m/s]) and outletFlux
+    (sum m (-v_z) / (d W) [kg/(m s)]: the mass flux through z = 0 estimated
+    from that layer, to compare with dischargeRate), and the samples. The
+    continuum's incompressible VOF keeps its bulk solid fraction through
+    the outlet; this measures the DEM's dilation there."""
+    path = os.path.join(run, "snapshots.h5")
+    if not os.path.exists(path):
+        raise RuntimeError("%s: no snapshots.h5 (run demCore run first)" % run)
+    with h5py.File(path, "r") as f:
+        par = lambda key: demCollapse.parameter(f, key)  # noqa: E731
+        if par("geometry.type") != "silo":
+            raise RuntimeError("%s: geometry.type = '%s', not a silo run"
+                               % (path, par("geometry.type")))
+        Ws = float(par("geometry.siloWidth"))
+        D = float(par("geometry.outletWidth"))
+        depth = float(par("geometry.slabDepth"))
+        radius = f["particles/radius"][:]
+        mass = f["particles/mass"][:]
+        free = f["particles/kind"][:] == 0
+        volume = 4.0/3.0*math.pi*radius**3
+        d = 2.0*radius[free].mean()
+        phi, speed, flux = [], [], []
+        for key in sorted(f["snapshots"].keys()):
+            g = f["snapshots"][key]
+            t = float(g.attrs["time"])
+            if t < t0 or t > t1:
+                continue
+            x = g["position"][:]
+            v = g["velocity"][:]
+            sel = free & (np.abs(x[:, 0] - 0.5*Ws) < 0.5*D) \
+                & (np.abs(x[:, 2]) < 0.5*d)
+            phi.append(volume[sel].sum()/(D*depth*d))
+            speed.append(float(-v[sel, 2].mean()) if sel.any() else 0.0)
+            flux.append(float((mass[sel]*(-v[sel, 2])).sum())/(d*depth))
+    if not phi:
+        raise RuntimeError("%s: no snapshot in t = %g .. %g s" % (path, t0, t1))
+    return dict(solidFraction=float(np.mean(phi)),
+                meanFallSpeed=float(np.mean(speed)),
+                outletFlux=float(np.mean(flux)), samples=len(phi))
+
+
 def append_rate(path, s):
     new = not os.path.exists(path)
     with open(path, "a") as f:
@@ -133,8 +179,18 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--out")
     ap.add_argument("--rates", help="append the rate to this CSV")
+    ap.add_argument("--outlet", nargs=2, type=float, metavar=("T0", "T1"),
+                    help="also print the outlet's solid fraction, fall speed "
+                         "and flux averaged over T0 <= t <= T1")
     args = ap.parse_args()
     try:
+        if args.outlet:
+            o = outlet_state(args.run, *args.outlet)
+            print("DEM silo outlet (|z| < d/2 over the slot, t = %g .. %g s, "
+                  "%d snapshots): solid fraction %.3f, mean fall speed %.3f "
+                  "m/s, flux %.3f kg/(m s)" % (
+                      args.outlet[0], args.outlet[1], o["samples"],
+                      o["solidFraction"], o["meanFallSpeed"], o["outletFlux"]))
         s, out = analyse(args.run, args.out)
         if args.rates:
             append_rate(args.rates, s)

@@ -13,7 +13,8 @@ the floor (free, z < 0: discharged), so
   flatness 0); the window from the first sample with 5 % gone (k = 3 of
   n_z = 50: 6 %) to the last with m >= m0 2 D/H0 (D = 2 d, 8 %: k <= 46).
 The wall time from log.txt's 'completed' line; --rates' row; a collapse
-run and a clogged silo (nothing leaves) refused with their reason.
+run and a clogged silo (nothing leaves) refused with their reason;
+outlet_state on a layer of the lattice over the slot (hand values below).
 Exit 1 on a failure.
 """
 import csv
@@ -157,5 +158,40 @@ with tempfile.TemporaryDirectory() as tmp:
                         tmp], capture_output=True, text=True)
     check(r.returncode == 1 and "log.txt" in r.stderr,
           "an unfinished run (no log line) is an error: %s" % r.stderr.strip())
+
+# outlet_state: 8 free spheres centred on the floor's plane over the slot
+# (x = W_s/2 + (-1.5, -0.5, 0.5, 1.5) d, y = 0.5 d, 1.5 d: a layer D x W x d
+# of the simple cubic lattice), falling at 0.5 m/s; excluded: one above the
+# layer (z = 0.6 d), one beside the slot, one fixed sphere in the layer.
+# By hand: solid fraction 8 (pi/6 d^3)/(D W d) = pi/6 (D = 4 d, W = 2 d),
+# fall speed 0.5 m/s, flux rho phi v D = 2000 (pi/6) 0.5 (8e-3) = 4.18879
+Do, Wo = 4*d, 2*d
+with tempfile.TemporaryDirectory() as tmp:
+    xs = [0.5*Ws + c*d for c in (-1.5, -0.5, 0.5, 1.5)]
+    layer = [[x, y, 0.0] for x in xs for y in (0.5*d, 1.5*d)]
+    extra = [[0.5*Ws, 0.5*d, 0.6*d], [0.5*Ws + 2.5*d, 0.5*d, 0.0]]
+    pos = np.array(layer + extra + [[0.5*Ws, 0.5*d, 0.0]])
+    with h5py.File(os.path.join(tmp, "snapshots.h5"), "w") as f:
+        par = f.create_group("parameters")
+        for key, val in (("geometry.type", "silo"), ("geometry.siloWidth", Ws),
+                         ("geometry.outletWidth", Do), ("geometry.slabDepth", Wo)):
+            par.attrs[key] = val
+        f["particles/kind"] = np.array([0]*10 + [1], dtype=np.int8)
+        f["particles/radius"] = np.full(11, 0.5*d)
+        f["particles/mass"] = np.full(11, mp)
+        for k, t in enumerate((0.1, 0.2, 0.9)):
+            g = f.create_group("snapshots/%08d" % k)
+            g.attrs["time"] = t
+            g["position"] = pos
+            vel = np.zeros((11, 3))
+            vel[:, 2] = -0.5 if t < 0.5 else -5.0  # the last one is outside the window
+            g["velocity"] = vel
+    o = demSilo.outlet_state(tmp, 0.05, 0.5)
+    check(o["samples"] == 2, "outlet: two snapshots in the window")
+    check(close(o["solidFraction"], math.pi/6), "outlet solid fraction pi/6 (%.8f)"
+          % o["solidFraction"])
+    check(close(o["meanFallSpeed"], 0.5), "outlet fall speed 0.5 m/s (%.8f)" % o["meanFallSpeed"])
+    check(close(o["outletFlux"], 2000*math.pi/6*0.5*8e-3) and abs(o["outletFlux"] - 4.18879) < 1e-5,
+          "outlet flux rho phi v D = 4.18879 kg/(m s) (%.8f)" % o["outletFlux"])
 
 finish()

@@ -4,6 +4,7 @@
     check.py CASE --out DIR [--wall-time S] [--outputs-only]
     check.py --beverloo CSV RUN...      the Beverloo fit over the widths
     check.py --mesh COARSE FINE         Q on DX and DX/2
+    check.py CASE --outlet T0 T1        the outlet's alpha, fall speed, flux
 
 Outputs in DIR (the spec's, bin/siloDischarge.py's definitions):
   discharge.csv  time,massInside,fillHeight: massInside [kg/m] = the sum of
@@ -106,6 +107,41 @@ def outlet_flux(case):
                 t.append(float(a))
                 q.append(float(b))
     return np.array(t), np.array(q)
+
+
+def outlet_state(case, t0, t1):
+    """The continuum's state in the outlet, averaged over the written times
+    t0 <= t <= t1: the cells of the first row above the floor over the slot
+    (centre |x - W_s/2| < D/2, 0 < y < DX). Returns granularFraction (the
+    mean alpha: 1 where the slot runs full of material at rho_b),
+    meanFallSpeed (the mean of -U_y [m/s]) and outletFlux (sum rho_b alpha
+    (-U_y) DX [kg/(m s)] over the row, against dischargeRate). As
+    bin/demSilo.py's outlet_state for the DEM: the DEM's solid fraction
+    there over its bulk one is the dilation the incompressible VOF lacks."""
+    geo = foamFields.read_dict_scalars(os.path.join(case, "system", "geometry"))
+    mat = foamFields.read_dict_scalars(os.path.join(case, "constant", "material"))
+    W, D, DX = geo["WS"], geo["D"], geo["DX"]
+    rho_b = mat["RHO_BULK"]
+    C = foamFields.read_field(case, "0", "C")
+    n = len(C)
+    row = (np.abs(C[:, 0] - 0.5*W) < 0.5*D) & (C[:, 1] > 0.0) & (C[:, 1] < DX)
+    if not row.any():
+        raise RuntimeError("%s: no cell centre over the slot in 0 < y < DX" % case)
+    frac, speed, flux = [], [], []
+    for name in foamFields.time_directories(case):
+        t = float(name)
+        if t < t0 or t > t1 or not os.path.exists(os.path.join(case, name, "U")):
+            continue
+        alpha = foamFields.read_field(case, name, "alpha.granular", n)[row]
+        U = foamFields.read_field(case, name, "U", n)[row]
+        frac.append(float(alpha.mean()))
+        speed.append(float(-U[:, 1].mean()))
+        flux.append(float((rho_b*alpha*(-U[:, 1])).sum()*DX))
+    if not frac:
+        raise RuntimeError("%s: no written time in t = %g .. %g s" % (case, t0, t1))
+    return dict(granularFraction=float(np.mean(frac)),
+                meanFallSpeed=float(np.mean(speed)),
+                outletFlux=float(np.mean(flux)), samples=len(frac))
 
 
 def analyse(case, out, wall, checks):
@@ -261,7 +297,18 @@ def main():
     ap.add_argument("--outputs-only", action="store_true")
     ap.add_argument("--beverloo", nargs="+", metavar=("CSV", "RUN"))
     ap.add_argument("--mesh", nargs=2, metavar=("COARSE", "FINE"))
+    ap.add_argument("--outlet", nargs=2, type=float, metavar=("T0", "T1"),
+                    help="print the outlet's granular fraction, fall speed "
+                         "and flux averaged over T0 <= t <= T1")
     a = ap.parse_args()
+    if a.outlet:
+        o = outlet_state(a.case, *a.outlet)
+        print("continuum silo outlet (the first cell row over the slot, t = "
+              "%g .. %g s, %d times): alpha %.3f, mean fall speed %.3f m/s, "
+              "flux %.3f kg/(m s)" % (a.outlet[0], a.outlet[1], o["samples"],
+                                     o["granularFraction"],
+                                     o["meanFallSpeed"], o["outletFlux"]))
+        return 0
     if a.beverloo:
         return beverloo(a.beverloo[0], a.beverloo[1:])
     if a.mesh:
