@@ -171,6 +171,13 @@ def write_summary(out, summary):
             f.write("%s,%.8g\n" % (k, v))
 
 
+def read_summary(folder):
+    """folder/summary.csv (quantity,value) as a dict of floats: what
+    write_summary wrote."""
+    with open(os.path.join(folder, "summary.csv")) as f:
+        return {r["quantity"]: float(r["value"]) for r in csv.DictReader(f)}
+
+
 def write_discharge(out, times, mass, fill_height=None):
     """DISCHARGE.csv in out: time,massInside[,fillHeight]."""
     os.makedirs(out, exist_ok=True)

@@ -20,11 +20,12 @@ Per outlet width D (case name silo_D<D in mm>mm):
      wallTime; the plot <case>.png: massInside(t) of the DEM and the
      continuum on the same axes, with the rate's windows.
 """
-import csv
 import os
 import re
 import shutil
 import subprocess
+
+import siloDischarge
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 QUANTITIES = ("dischargeRate", "dischargeRateError", "flatness",
@@ -100,12 +101,7 @@ def dem_outputs(run_dir, out):
     if r.returncode != 0:
         raise SiloError("bin/demSilo.py %s failed: %s"
                         % (run_dir, r.stderr[-2000:]))
-    return read_summary(out)
-
-
-def read_summary(folder):
-    with open(os.path.join(folder, "summary.csv")) as f:
-        return {r["quantity"]: float(r["value"]) for r in csv.DictReader(f)}
+    return siloDischarge.read_summary(out)
 
 
 def continuum_case(folder, dem, coefficients, cell):
@@ -167,13 +163,6 @@ def rows(name, dem, cont):
     return out
 
 
-def read_discharge(folder):
-    with open(os.path.join(folder, "discharge.csv")) as f:
-        r = list(csv.DictReader(f))
-    return ([float(x["time"]) for x in r],
-            [float(x["massInside"]) for x in r])
-
-
 def plot(path, title, dem_dir, cont):
     """massInside(t), DEM and continuum on the same axes; the rates'
     windows as thicker segments of the fitted lines."""
@@ -189,8 +178,9 @@ def plot(path, title, dem_dir, cont):
         ("continuum (%s)" % n, f, c)
         for (n, f), c in zip(cont, ("C0", "C3", "C2"))]
     for label, folder, color in styles:
-        t, m = read_discharge(folder)
-        s = read_summary(folder)
+        t, m = siloDischarge.read_discharge(os.path.join(folder,
+                                                         "discharge.csv"))
+        s = siloDischarge.read_summary(folder)
         ax.plot(t, m, "-", color=color, lw=1.2,
                 label="%s: Q = %.3g +- %.2g kg/(m s)" % (
                     label, s["dischargeRate"], s["dischargeRateError"]))

@@ -42,14 +42,9 @@ import math
 import os
 import sys
 
+from transferChecks import check as verdict, failures
+
 COLUMNS = ["case", "quantity", "dem", "continuum", "relativeDifference"]
-failures = 0
-
-
-def verdict(ok, text):
-    global failures
-    failures += 0 if ok else 1
-    print("%s %s" % ("PASS" if ok else "FAIL", text))
 
 
 def summary(folder):
@@ -158,8 +153,8 @@ def main():
                 rel = float(own[q]["relativeDifference"])
                 verdict(abs(rel) <= 0.10, "%s acceptance: continuum %s within"
                         " 10 %% of the DEM (%+.1f %%)" % (case, q, 100*rel))
-    print("checkTransfer: %d failure(s)" % failures)
-    return 1 if failures else 0
+    print("checkTransfer: %d failure(s)" % failures[0])
+    return 1 if failures[0] else 0
 
 
 if __name__ == "__main__":

@@ -22,22 +22,10 @@ import tempfile
 import h5py
 import numpy as np
 
-TOP = os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "bin"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [HERE, os.path.join(os.path.dirname(os.path.dirname(HERE)), "bin")]
 import demCollapse  # noqa: E402
-
-failures = 0
-
-
-def check(ok, text):
-    global failures
-    failures += 0 if ok else 1
-    print("%s %s" % ("PASS" if ok else "FAIL", text))
-
-
-def close(a, b, tol=1e-9):
-    return abs(a - b) <= tol*max(1.0, abs(b))
+from transferChecks import check, close, finish  # noqa: E402
 
 
 # 1. slicing
@@ -122,5 +110,4 @@ with tempfile.TemporaryDirectory() as tmp:
     ke = float(rows[2].split(",")[3])
     check(close(ke, 0.5*mass[0]*(0.09 + 4.0)/W),
           "kinetic energy per unit depth 1/2 m v^2/W")
-print("testDemCollapse: %d failure(s)" % failures)
-sys.exit(1 if failures else 0)
+finish()

@@ -16,18 +16,10 @@ import math
 import os
 import sys
 
-TOP = os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "bin"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [HERE, os.path.join(os.path.dirname(os.path.dirname(HERE)), "bin")]
 import siloDischarge as sd  # noqa: E402
-
-failures = 0
-
-
-def check(ok, text):
-    global failures
-    failures += 0 if ok else 1
-    print("%s %s" % ("PASS" if ok else "FAIL", text))
+from transferChecks import check, finish  # noqa: E402
 
 
 # 1. constant rate, flow starts at t = 0.05
@@ -90,5 +82,4 @@ for what, call in (("fill below 2 D", lambda: sd.discharge_rate(t[:len(m)], m, 0
     except sd.DischargeError as e:
         check(True, "%s: '%s'" % (what, e))
 
-print("%d failed" % failures)
-sys.exit(1 if failures else 0)
+finish()

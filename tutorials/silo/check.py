@@ -56,7 +56,6 @@ Checks (exit 1 on a failure):
      end (C = 1.41 +- 0.02, k = -0.2 over D = 8-20 mm: tutorials/README.md).
 """
 import argparse
-import csv
 import math
 import os
 import sys
@@ -83,11 +82,6 @@ def project_bin():
 
 sys.path.insert(0, project_bin())
 import siloDischarge  # noqa: E402
-
-
-def read_summary(folder):
-    with open(os.path.join(folder, "summary.csv")) as f:
-        return {r["quantity"]: float(r["value"]) for r in csv.DictReader(f)}
 
 
 def outlet_flux(case):
@@ -241,7 +235,7 @@ def analyse(case, out, wall, checks):
 
 
 def beverloo(csv_path, folders):
-    rows = sorted((read_summary(f) for f in folders),
+    rows = sorted((siloDischarge.read_summary(f) for f in folders),
                   key=lambda r: r["outletWidth"])
     with open(csv_path, "w") as f:
         f.write("outletWidth,dischargeRate,dischargeRateError,flatness,"
@@ -276,7 +270,8 @@ def beverloo(csv_path, folders):
 
 
 def mesh_study(coarse, fine):
-    c, f = read_summary(coarse), read_summary(fine)
+    c = siloDischarge.read_summary(coarse)
+    f = siloDischarge.read_summary(fine)
     change = (c["dischargeRate"] - f["dischargeRate"])/f["dischargeRate"]
     print("mesh study D = %g m: cells %g -> %g m (%d -> %d cells)"
           % (c["outletWidth"], c["cellSize"], f["cellSize"], c["cells"],
