@@ -1,6 +1,6 @@
 #include "demcore/sim/Preparation.hpp"
 #include "demcore/core/Error.hpp"
-#include "demcore/geometry/SlotSilo.hpp"
+#include "demcore/geometry/CollapseSlab.hpp"
 #include "demcore/io/Hdf5.hpp"
 #include "demcore/sim/Setup.hpp"
 #include <chrono>
@@ -79,14 +79,12 @@ ParticleSet insertParticles(const Parameters& p)
     const bool box = p.geometry == "periodicBox";
     // the collapse's rough bed: fixed spheres on the floor, the column's
     // lattice above them (the silo's: the same bed less the spheres over
-    // its slot, SlotSilo::roughFloor)
+    // its slot, SlotSilo::roughFloor overrides CollapseSlab's)
     double zStart = 0.5*a;
     if ((p.geometry == "collapse" || p.geometry == "silo") && p.walls == "rough")
     {
         const auto& slab = dynamic_cast<const CollapseSlab&>(*domain);
-        const auto* silo = dynamic_cast<const SlotSilo*>(domain.get());
-        const auto bed = silo ? silo->roughFloor(dmin, dmax, 0.5, rng()) : slab.roughBed(dmin, dmax, 0.5, rng());
-        for (const auto& b : bed)
+        for (const auto& b : slab.roughFloor(dmin, dmax, 0.5, rng()))
             s.add(b.x, b.radius, p.density, FixedAtRest);
         zStart += dmax;
     }

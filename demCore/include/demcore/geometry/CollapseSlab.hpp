@@ -50,6 +50,13 @@ public:
     //  through its gaps (its friction is geometry.wallFriction)
     std::vector<BedSphere> roughBed(double dMin, double dMax, double coverage,
                                     std::uint64_t seed, long attempts = 20000) const;
+    //- The fixed spheres the preparation lays on the floor: roughBed here;
+    //  a geometry with openings in its floor leaves them free (SlotSilo)
+    virtual std::vector<BedSphere> roughFloor(double dMin, double dMax, double coverage,
+                                              std::uint64_t seed) const
+    {
+        return roughBed(dMin, dMax, coverage, seed);
+    }
 
 private:
     double L_, W_, L0_;

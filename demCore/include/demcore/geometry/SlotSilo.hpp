@@ -55,7 +55,7 @@ public:
     //- The rough floor: CollapseSlab::roughBed less the spheres reaching
     //  over the slot
     std::vector<BedSphere> roughFloor(double dMin, double dMax, double coverage,
-                                      std::uint64_t seed) const;
+                                      std::uint64_t seed) const override;
     //- Park every free particle below z = -removalDepth (see the header's
     //  text); returns how many it parked now. The next free site is found
     //  from the particles already parked (a resumed run goes on as before).
