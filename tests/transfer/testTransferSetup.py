@@ -20,6 +20,13 @@
    and rho are the DEM's; an L0 that is not a multiple of the cell is an
    error.
 5. deposit_centre and deposit_fraction_x on a three-bin profile by hand.
+6. --dem-seeds: seed_config writes the configuration with [run] seed = S
+   (tomllib reads it back: seed S, every other key the original's) and
+   refuses a file that sets run.seed; realisation_rows on three synthetic
+   realisations by hand: the mean and sample sd of the runouts (0.10, 0.12,
+   0.14 m: 0.12, 0.02), of late_runout's means, and of the final heights
+   scaled to the first column's H0 (0.02 0.04/0.04, 0.022 0.04/0.042,
+   0.019 0.04/0.038).
 """
 import importlib.machinery
 import importlib.util
@@ -150,4 +157,54 @@ with tempfile.TemporaryDirectory() as tmp:
           " below %.6g m (%.6g)" % (tc.deposit_centre(tmp),
                                    tc.deposit_fraction_x(tmp, 0.95),
                                    0.1 + 0.28/3))
+# 6. --dem-seeds: the configuration of a realisation, and its rows
+import tomllib  # noqa: E402
+with tempfile.TemporaryDirectory() as tmp:
+    base = os.path.join(TOP, "demCore", "cases", "collapseA0.5.toml")
+    path = tc.seed_config(base, 7, tmp)
+    with open(path, "rb") as f:
+        got = tomllib.load(f)
+    with open(base, "rb") as f:
+        want = tomllib.load(f)
+    want["run"]["seed"] = 7
+    check(os.path.basename(path) == "collapseA0.5.seed7.toml" and got == want,
+          "seed_config: %s has run.seed 7 and the base's other keys"
+          % os.path.basename(path))
+    check(raises_exit(tc.seed_config, path, 8, tmp),
+          "seed_config refuses a file that sets run.seed")
+    reals = []
+    for i, (runout, height, H0) in enumerate(((0.10, 0.020, 0.040),
+                                              (0.12, 0.022, 0.042),
+                                              (0.14, 0.019, 0.038))):
+        folder = os.path.join(tmp, "r%d" % i)
+        os.makedirs(folder)
+        # front(t) - L0 over the last quarter (t >= 1.5 s): runout - 0.01
+        # and runout + 0.01 at 1.6 and 2 s, so late_runout's mean = runout
+        with open(os.path.join(folder, "front.csv"), "w") as f:
+            f.write("time,front\n1.0,0.2\n1.6,%.6g\n2.0,%.6g\n"
+                    % (0.08 + runout - 0.01, 0.08 + runout + 0.01))
+        reals.append((i + 1, dict(runout=runout, finalHeight=height, H0=H0,
+                                  L0=0.08, endTime=2.0), folder))
+    cont = dict(runout=0.11, finalHeight=0.022, folder=reals[0][2])
+    rows = {q: (a, b) for q, a, b in
+            tc.realisation_rows(reals, reals[0][1], cont)}
+    heights = [0.020, 0.022*0.040/0.042, 0.019*0.040/0.038]
+    hm = sum(heights)/3
+    hsd = math.sqrt(sum((h - hm)**2 for h in heights)/2)
+    h0sd = math.sqrt(((0.040 - 0.04)**2 + 0.002**2 + 0.002**2)/2)
+    check(close(rows["runoutDemMean"][0], 0.12)
+          and close(rows["runoutDemSd"][0], 0.02)
+          and close(rows["runoutDemMean"][1], 0.11)
+          and rows["runoutDemSd"][1] == 0.0
+          and close(rows["runoutLateDemMean"][0], 0.12)
+          and close(rows["runoutLateDemSd"][0], 0.02)
+          and close(rows["runoutLateDemMean"][1], 0.10)
+          and close(rows["finalHeightDemMean"][0], hm)
+          and close(rows["finalHeightDemSd"][0], hsd)
+          and close(rows["H0DemSd"][0], h0sd),
+          "realisation_rows: runout 0.12 +- 0.02 m (got %.6g +- %.6g), "
+          "final height %.6g +- %.6g m (got %.6g +- %.6g), H0 sd %.4g (%.4g)"
+          % (rows["runoutDemMean"][0], rows["runoutDemSd"][0], hm, hsd,
+             rows["finalHeightDemMean"][0], rows["finalHeightDemSd"][0],
+             h0sd, rows["H0DemSd"][0]))
 finish()
