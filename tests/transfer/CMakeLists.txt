@@ -49,6 +49,9 @@ set_tests_properties(transfer.collapseA6 PROPERTIES
 # run, about 1 s): the default cell per case, the a = 6 case's mesh, column
 # and mass, mixed --cases lists
 transfer_add_script(collapseSetup testTransferSetup.py 60)
+# bin/demCollapseRheology.py (the collapse DEM's local mu(I, pg*) by a
+# Cartesian coarse-graining) on synthetic snapshots by hand (about 2 s)
+transfer_add_script(collapseRheology testCollapseRheology.py 60)
 # bin/siloDischarge.py (the silo's discharge rate and Beverloo fit, shared by
 # the DEM and the continuum) against hand computations (about 1 s)
 transfer_add_script(siloDischarge testSiloDischarge.py 60)
