@@ -18,7 +18,8 @@ error of the mean over the snapshot times, which are independent draws of
 the ensemble's noise), binsI.csv (the same binned in I), summary.csv
 (quantity,value: samples, snapshots, realisations, and per dictionary
 meanRatio_<NAME> = mean of mu_DEM/mu_law over the samples and
-surfaceRatio_<NAME>, the same over pg* < 3; the bed: basalSlipRatio,
+surfaceRatio_<NAME>, the same over pg* < 3, flowingRatio_<NAME> over
+I >= FLOWING_I = 0.01; the bed: basalSlipRatio,
 basalFriction, basalFraction, basalLaw_<NAME> (basal_columns);
 diluteFlowingFraction), rheology.png.
 
@@ -72,6 +73,10 @@ from demCollapse import parameter  # noqa: E402
 
 GAUSS_S = (0.5 - 0.5*math.sqrt(0.6), 0.5, 0.5 + 0.5*math.sqrt(0.6))
 GAUSS_W = (5.0/18.0, 8.0/18.0, 5.0/18.0)
+# I from which the ensemble's strain rate stands clear of its noise: below,
+# the grains' fluctuations in D' (uncorrelated with s) lower the coaxial
+# tau and raise |D'|, so mu_DEM there is biased low (flowingRatio_<NAME>)
+FLOWING_I = 0.01
 COEFFICIENT_KEYS = ("mu_o", "mu_inf", "I_o", "beta", "pStar_o", "aPrime",
                     "pgStar_o", "alpha_1", "IStar", "a")
 
@@ -397,11 +402,14 @@ def main(argv=None):
                    muDemMean=float(samples["mu"].mean()),
                    muDemFullMean=float(samples["muFull"].mean()))
     surface = samples["pgStar"] < 3.0
+    flowing = samples["I"] >= FLOWING_I
     for name, mu_law in zip(names, laws):
         ratio = samples["mu"]/mu_law
         summary["meanRatio_" + name] = float(ratio.mean())
         summary["surfaceRatio_" + name] = (float(ratio[surface].mean())
                                            if surface.any() else float("nan"))
+        summary["flowingRatio_" + name] = (float(ratio[flowing].mean())
+                                           if flowing.any() else float("nan"))
     b = mat["basal"]
     summary["diluteFlowingFraction"] = (float(b["dilute"].mean())
                                         if b["dilute"].size else float("nan"))
@@ -436,9 +444,10 @@ def main(argv=None):
         print("  %5.2g-%-5.2g %7d %8.3g %8.4f %8.4f " % tuple(r[:6])
               + " ".join("%10.4f" % v for v in r[6:]))
     for name in names:
-        print("  mean mu_DEM/mu_law (%s): %.3f; at pg* < 3: %.3f" % (
-            name, summary["meanRatio_" + name],
-            summary["surfaceRatio_" + name]))
+        print("  mean mu_DEM/mu_law (%s): %.3f; at pg* < 3: %.3f; at I >= "
+              "%g: %.3f" % (name, summary["meanRatio_" + name],
+                            summary["surfaceRatio_" + name], FLOWING_I,
+                            summary["flowingRatio_" + name]))
     if b["slip"].size:
         print("  the bed under the moving material (%d columns x times): "
               "slip u_bed/u_surface %.2f (median), basal friction "
