@@ -9,17 +9,20 @@ endfunction()
 
 # bin/demCollapse.py against hand computations (no DEM run, about 1 s)
 transfer_add_script(demCollapseOutputs testDemCollapse.py 60)
-# bin/transferComparison --short: a = 0.5 at half size, DEM and continuum
+# bin/transferComparison --short: a = 0.5 at half size, DEM and continuum,
+# with a second DEM realisation (--dem-seeds 2: checkTransfer's check 8)
 add_test(NAME transfer.collapseShort
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
-            ${CMAKE_CURRENT_BINARY_DIR}/short --short)
+            ${CMAKE_CURRENT_BINARY_DIR}/short --short -- --dem-seeds 2)
 set_tests_properties(transfer.collapseShort PROPERTIES
     LABELS transfer TIMEOUT 1200 PROCESSORS 2)
 # the full comparison (a = 0.5 and 2, appendix and calibrated coefficients,
-# 5 mm cells) with issue 14's acceptance (10 %)
+# 5 mm cells, five DEM realisations per case) with issue 14's acceptance
+# (10 %) against the realisations' mean
 add_test(NAME transfer.collapse
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
-            ${CMAKE_CURRENT_BINARY_DIR}/full --acceptance)
+            ${CMAKE_CURRENT_BINARY_DIR}/full --acceptance --
+            --dem-seeds 2,3,4,5)
 set_tests_properties(transfer.collapse PROPERTIES
     LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
 # The cohesive (wet) collapse at a = 0.5 (bin/transferComparison --sigma):

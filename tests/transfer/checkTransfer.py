@@ -36,6 +36,15 @@
    runout and final height are REPORTED against the 10 %, not asserted
    (issue 14: "report the cohesive cases"), and bond.csv (runout against
    Bo_g) has a line per case.
+8. DEM realisations (bin/transferComparison --dem-seeds; the rows
+   <q>DemMean): the rows runoutDemMean/Sd, finalHeightDemMean/Sd (each
+   realisation's final height times H0_1/H0_i) and H0DemSd recomputed from
+   the realisations' summary.csv files (DIR/<case>/dem.dx<cell> and the
+   dem.seed<S>.dx<cell> beside it; the sample sd), the means to 1e-6, the
+   sds to 1e-4 of themselves + 1e-9 m (the summaries hold 8 digits); the
+   continuum's value of a DemMean row is its own row's. With realisations
+   the acceptance is judged on the DemMean rows (the ensemble's mean), the
+   first realisation's rows REPORTED.
 The slot silo's cases (silo_D<D>mm, bin/transferSilo.py) instead:
 S1. the rows dischargeRate, dischargeRateError, flatness, fillHeight,
     wallTime; each value equal to its summary.csv's (DEM: DIR/<case>/dem,
@@ -153,6 +162,43 @@ def check_wet(case, own, dem, cont, dem_dir, out):
             % (case, dem["surfaceTension"], dem["runoutRatio"]))
 
 
+def check_realisations(case, own, dem_dir, dem):
+    """Check 8: the realisation rows recomputed from their summaries."""
+    base, cell = os.path.split(dem_dir)
+    suffix = cell[len("dem"):]                    # ".dx0.005"
+    folders = [dem_dir] + sorted(
+        os.path.join(base, n) for n in os.listdir(base)
+        if n.startswith("dem.seed") and n.endswith(suffix)
+        and n[len("dem.seed"):-len(suffix)].isdigit())
+    reals = [summary(f) for f in folders]
+    verdict(len(reals) >= 2, "%s realisations: %d summaries (%s)" % (
+        case, len(reals), ", ".join(os.path.basename(f) for f in folders)))
+    if len(reals) < 2:
+        return
+
+    def mean_sd(xs):
+        m = sum(xs)/len(xs)
+        return m, math.sqrt(sum((x - m)**2 for x in xs)/(len(xs) - 1))
+    values = {"runout": [r["runout"] for r in reals],
+              "finalHeight": [r["finalHeight"]*dem["H0"]/r["H0"]
+                              for r in reals],
+              "H0": [r["H0"] for r in reals]}
+    for q in ("runout", "finalHeight"):
+        m, sd = mean_sd(values[q])
+        got_m = float(own[q + "DemMean"]["dem"])
+        got_sd = float(own[q + "DemSd"]["dem"])
+        verdict(abs(got_m - m) <= 1e-6*abs(m)
+                and abs(got_sd - sd) <= 1e-4*sd + 1e-9 and own[q + "DemMean"]["continuum"] == own[q]["continuum"],
+                "%s %sDemMean %.6g +- %.3g over %d realisations (recomputed"
+                " %.6g +- %.3g)" % (case, q, got_m, got_sd, len(reals), m,
+                                    sd))
+    sd = mean_sd(values["H0"])[1]
+    got = float(own["H0DemSd"]["dem"])
+    # (the summaries' 8 digits of H0 leave about 1e-10 m in each value)
+    verdict(abs(got - sd) <= 1e-4*sd + 1e-9,
+            "%s H0DemSd %.4g (recomputed %.4g)" % (case, got, sd))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
@@ -212,12 +258,19 @@ def main():
         wet = dem.get("surfaceTension", 0.0) > 0
         if wet:
             check_wet(case, own, dem, cont, dem_dir, args.out)
+        ensemble = "runoutDemMean" in own
+        if ensemble:
+            check_realisations(case, own, dem_dir, dem)
         if args.acceptance or args.report_acceptance:
-            for q in ("runout", "finalHeight"):
+            for q in ("runout", "finalHeight", "runoutDemMean",
+                      "finalHeightDemMean"):
+                if q not in own:
+                    continue
                 rel = float(own[q]["relativeDifference"])
                 text = ("%s acceptance: continuum %s within 10 %% of the DEM"
                         " (%+.1f %%)" % (case, q, 100*rel))
-                if args.acceptance and not wet:
+                judged = q.endswith("DemMean") == ensemble
+                if args.acceptance and not wet and judged:
                     verdict(abs(rel) <= 0.10, text)
                 else:
                     print("REPORT %s: %s" % ("MET" if abs(rel) <= 0.10
