@@ -26,7 +26,8 @@
    realisations by hand: the mean and sample sd of the runouts (0.10, 0.12,
    0.14 m: 0.12, 0.02), of late_runout's means, and of the final heights
    scaled to the first column's H0 (0.02 0.04/0.04, 0.022 0.04/0.042,
-   0.019 0.04/0.038).
+   0.019 0.04/0.038); --dem-seeds 1, x, 2,2 and -3 are refused with an
+   error that names the option and the value.
 """
 import importlib.machinery
 import importlib.util
@@ -207,4 +208,15 @@ with tempfile.TemporaryDirectory() as tmp:
           % (rows["runoutDemMean"][0], rows["runoutDemSd"][0], hm, hsd,
              rows["finalHeightDemMean"][0], rows["finalHeightDemSd"][0],
              h0sd, rows["H0DemSd"][0]))
+# --dem-seeds that are not a list of distinct integers >= 0 other than 1
+# (the shipped run's seed) stop with an error naming the option and value
+import subprocess  # noqa: E402
+for bad in ("1", "x", "2,2", "-3"):
+    r = subprocess.run([sys.executable, os.path.join(TOP, "bin",
+                                                     "transferComparison"),
+                        "--dem-seeds=" + bad, "--out",
+                        os.path.join(tempfile.gettempdir(), "unused")],
+                       capture_output=True, text=True)
+    check(r.returncode == 1 and ("--dem-seeds '%s'" % bad) in r.stderr,
+          "--dem-seeds %s refused: %s" % (bad, r.stderr.strip()[-90:]))
 finish()
