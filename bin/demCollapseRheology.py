@@ -191,14 +191,15 @@ def ensemble_samples(runs, times, w_arg, min_fraction, i_range=(1e-3, 1.0)):
                              "fraction", "dilute")}
     samples = {k: [] for k in ("mu", "muFull", "I", "pStar", "pgStar", "coaxial",
                                "time", "x", "z")}
+    # per run, read once: the free particles and the masses
+    per_run = [(f, names, f["particles/kind"][()] == 0,
+                f["particles/mass"][()]) for _, f, names in runs]
     for it, _ in enumerate(times):
         acc = None
-        for _, f, names in runs:
+        for f, names, free_r, m in per_run:
             s = f["snapshots"][names[it]]
-            kind_r = f["particles/kind"][()]
-            m = f["particles/mass"][()]
             fields = snapshot_fields(
-                grid, s["position"][()], s["velocity"][()], m, kind_r == 0,
+                grid, s["position"][()], s["velocity"][()], m, free_r,
                 s["contact_i"][()], s["contact_force"][()],
                 s["contact_branch"][()], w, W)
             acc = fields if acc is None else tuple(
@@ -304,9 +305,8 @@ def binned(samples, key, edges, laws, n_times):
         n = int(sel.sum())
         if n < 10:
             continue
-        per_time = [samples["mu"][sel & (samples["time"] == t)].mean()
-                    for t in range(n_times)
-                    if (sel & (samples["time"] == t)).any()]
+        at = [sel & (samples["time"] == t) for t in range(n_times)]
+        per_time = [samples["mu"][a].mean() for a in at if a.any()]
         sem = (float(np.std(per_time, ddof=1))/math.sqrt(len(per_time))
                if len(per_time) > 1 else float("nan"))
         rows.append([lo, hi, n, float(samples["I"][sel].mean()),
