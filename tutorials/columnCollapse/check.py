@@ -67,12 +67,6 @@ import foamFields  # noqa: E402
 G = 9.81
 
 
-def geometry(case):
-    """The entries of system/geometry (written by Allrun)."""
-    return foamFields.read_dict_scalars(
-        os.path.join(case, "system", "geometry"))
-
-
 def granular_property(case, key):
     return foamFields.read_dict_scalar(
         os.path.join(case, "constant", "transportProperties"), key)
@@ -193,7 +187,7 @@ def collapse_outputs(out, rows, x, L0, H0, cell_size, cells):
 
 
 def analyse(case, aspect, out, checks=True):
-    geo = geometry(case)
+    geo = foamFields.read_geometry(case)
     nx, ny, dx = int(geo["NX"]), int(geo["NY"]), geo["DX"]
     L0, H0 = geo["L0"], geo["H0"]
     d = granular_property(case, "d")

@@ -195,7 +195,7 @@ def outlet_state(case, t0, t1):
     (-U_y) DX [kg/(m s)] over the row, against dischargeRate). As
     bin/demSilo.py's outlet_state for the DEM: the DEM's solid fraction
     there over its bulk one is the dilation the incompressible VOF lacks."""
-    geo = foamFields.read_dict_scalars(os.path.join(case, "system", "geometry"))
+    geo = foamFields.read_geometry(case)
     mat = foamFields.read_dict_scalars(os.path.join(case, "constant", "material"))
     W, D, DX = geo["WS"], geo["D"], geo["DX"]
     rho_b = mat["RHO_BULK"]

@@ -30,12 +30,6 @@ import foamFields  # noqa: E402
 G = 9.81
 
 
-def geometry(case):
-    """The entries of system/geometry (written by Allrun)."""
-    return foamFields.read_dict_scalars(
-        os.path.join(case, "system", "geometry"))
-
-
 def rho_air(case):
     text = open(os.path.join(case, "constant", "transportProperties")).read()
     air = text[text.index("\nair"):]
@@ -56,7 +50,7 @@ def main():
     ap.add_argument("--expect-ratio", type=float, default=1.0)
     ap.add_argument("--tol", type=float, default=0.03)
     a = ap.parse_args()
-    geo = geometry(a.case)
+    geo = foamFields.read_geometry(a.case)
     dy = geo["DX"]
     n_cells = int(geo["NY"])
     times = [t for t in foamFields.time_directories(a.case) if t != "0"]

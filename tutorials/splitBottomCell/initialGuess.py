@@ -25,13 +25,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
 import foamFields  # noqa: E402
 
 
-def geometry(case):
-    return foamFields.read_dict_scalars(
-        os.path.join(case, "system", "cellGeometry"))
-
-
 def main(case):
-    g = geometry(case)
+    g = foamFields.read_geometry(case, "cellGeometry")
     Rs, Omega = g["Rs"], g["Omega"]
     zb = g.get("zBottom", 0.0)
     H = g["H"] - zb

@@ -92,6 +92,13 @@ def read_dict_scalars(path):
     return values
 
 
+def read_geometry(case, name="geometry"):
+    """read_dict_scalars of CASE/system/NAME, the geometry file that a
+    tutorial's Allrun writes (system/geometry; the split-bottom cell's
+    system/cellGeometry)."""
+    return read_dict_scalars(os.path.join(case, "system", name))
+
+
 def read_dict_scalar(path, key):
     """A plain 'key value;' entry of a dictionary file (first match)."""
     with open(path) as f:
