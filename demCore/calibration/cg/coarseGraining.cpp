@@ -175,12 +175,12 @@ std::string shearStressName(ShearStress s)
 void checkCoarseGrainingApplies(const SnapshotFile& file, double wedgeDeg)
 {
     const std::string type = file.stringParameter("geometry.type");
-    if (type == "periodicBox")
+    if (type == "periodicBox" || type == "chute")
     {
         throw std::runtime_error
         (
             "snapshot file '" + file.path() + "': the run is a periodic box "
-            "(geometry.type = \"periodicBox\"); cg coarse-grains the "
+            "(geometry.type = \"" + type + "\"); cg coarse-grains the "
             "split-bottom cell in (r, z) around its axis, and a box has no "
             "axis (--exclude-r/-z, --wedge-angle do not apply); nothing written"
         );

@@ -63,18 +63,18 @@ const std::vector<ConfigKey>& configKeys()
         {"run", "seed", &P::seed, 0, 4.6e18, false, false, "", "", "random seed of the preparation (diameters, insertion)"},
         {"run", "logInterval", &P::logInterval, 0, inf, true, true, "", "wall s", "time between log lines when not on a terminal"},
         {"run", "vtkInterval", &P::vtkInterval, 0, inf, false, true, "", "s", "time between VTK files for ParaView; 0: none"},
-        {"geometry", "type", &P::geometry, 0, 0, false, false, "splitBottom|periodicBox|collapse|silo", "", "the split-bottom ring shear cell (wedge), a periodic box, the column-collapse slab, or the slot silo"},
+        {"geometry", "type", &P::geometry, 0, 0, false, false, "splitBottom|periodicBox|collapse|silo|chute", "", "the split-bottom ring shear cell (wedge), a periodic box, the column-collapse slab, the slot silo, or the inclined chute (a box periodic in x and y on a rough bed, gravity tilted)"},
         {"geometry", "innerRadius", &P::innerRadius, 0, inf, false, true, "", "m", "R_i, fixed inner cylinder"},
         {"geometry", "outerRadius", &P::outerRadius, 0, inf, true, true, "", "m", "R_o, rotating outer cylinder"},
         {"geometry", "splitRadius", &P::splitRadius, 0, inf, true, true, "", "m", "R_s, the bottom rotates where r > R_s"},
         {"geometry", "wedgeAngle", &P::wedgeAngle, 0, 360, true, false, "", "deg", "simulated wedge (rotational periodicity); must divide 360"},
         {"geometry", "rotationRate", &P::rotationRate, -100, 100, false, false, "", "rev/s", "Omega of the outer cylinder and outer bottom ring"},
         {"geometry", "fillHeight", &P::fillHeight, 0, inf, true, true, "", "m", "height of the settled packing above z = 0 (wall layer included; collapse: the column H0, silo: the fill, bed included)"},
-        {"geometry", "walls", &P::walls, 0, 0, false, false, "rough|smooth", "", "rough: layers of fixed particles from the settled packing (collapse, silo: a bed of fixed particles on the floor, the silo's not over the slot); smooth: geometric walls with wallFriction"},
+        {"geometry", "walls", &P::walls, 0, 0, false, false, "rough|smooth", "", "rough: layers of fixed particles from the settled packing (collapse, silo, chute: a bed of fixed particles on the floor, the silo's not over the slot); smooth: geometric walls with wallFriction"},
         {"geometry", "wallLayerThickness", &P::wallLayerThickness, 0.5, 5, false, false, "", "mean diameters", "particles whose centre is this close to a backing wall are fixed (rough walls)"},
         {"geometry", "wallFriction", &P::wallFriction, 0, 10, false, false, "", "", "sliding friction of the smooth (backing) walls"},
-        {"geometry", "boxLengthX", &P::boxLengthX, 0, inf, true, true, "", "m", "periodic box: length in x"},
-        {"geometry", "boxLengthY", &P::boxLengthY, 0, inf, true, true, "", "m", "periodic box: length in y"},
+        {"geometry", "boxLengthX", &P::boxLengthX, 0, inf, true, true, "", "m", "periodic box, chute: length (period) in x"},
+        {"geometry", "boxLengthY", &P::boxLengthY, 0, inf, true, true, "", "m", "periodic box, chute: length (period) in y"},
         {"geometry", "boxBottomWall", &P::boxBottomWall, 0, 0, false, false, "", "", "periodic box: flat wall at z = 0 (else periodic in z, height fillHeight)"},
         {"geometry", "columnLength", &P::columnLength, 0, inf, true, true, "", "m", "collapse: L0, the column's length behind the gate (x = L0, removed at t = 0)"},
         {"geometry", "slabLength", &P::slabLength, 0, inf, true, true, "", "m", "collapse: length of the slab (end wall at x = slabLength)"},
@@ -82,6 +82,7 @@ const std::vector<ConfigKey>& configKeys()
         {"geometry", "siloWidth", &P::siloWidth, 0, inf, true, true, "", "m", "silo: W_s, the side walls at x = 0 and x = siloWidth"},
         {"geometry", "outletWidth", &P::outletWidth, 0, inf, true, true, "", "m", "silo: D, the width of the slot in the floor z = 0, centred at x = siloWidth/2 (closed while filling, open from t = 0)"},
         {"geometry", "removalDepth", &P::removalDepth, 0.5, 100, false, false, "", "mean diameters", "silo: a discharged particle this far below the floor is parked far below (frozen)"},
+        {"geometry", "inclination", &P::inclination, 0, 45, false, true, "", "deg", "chute: theta, the bed's angle to the horizontal; the run's gravity is g (sin theta, 0, -cos theta), the flow goes to +x (the packing settles under vertical gravity)"},
         {"particles", "meanDiameter", &P::meanDiameter, 0, 1, true, true, "", "m", "mean of the uniform diameter distribution"},
         {"particles", "diameterRatio", &P::diameterRatio, 0, 1, true, false, "", "", "d_min/d_max"},
         {"particles", "density", &P::density, 0, inf, true, true, "", "kg/m^3", "particle density"},
@@ -277,9 +278,15 @@ void validate(const Parameters& p)
     }
     else
     {
+        if (p.geometry == "chute" && !(p.fillHeight > 3.0*p.meanDiameter))
+            fail("geometry.fillHeight", p.fillHeight, "must exceed 3 mean diameters = "
+                 + number(3.0*p.meanDiameter) + " m (the bed and a layer flowing on it)");
         if (!(p.boxLengthX > 4.0*p.maxDiameter())) fail("geometry.boxLengthX", p.boxLengthX, "must exceed 4 d_max = " + number(4.0*p.maxDiameter()) + " m");
         if (!(p.boxLengthY > 4.0*p.maxDiameter())) fail("geometry.boxLengthY", p.boxLengthY, "must exceed 4 d_max = " + number(4.0*p.maxDiameter()) + " m");
     }
+    if (p.geometry != "chute" && p.inclination != 0.0)
+        fail("geometry.inclination", p.inclination, "must be 0 unless geometry.type = \"chute\" (now \""
+             + p.geometry + "\": its gravity is vertical)");
     if (p.snapshotStart > p.duration)
         fail("run.snapshotStart", p.snapshotStart, "must be <= run.duration = " + number(p.duration)
              + " s (else the run writes no snapshot)");

@@ -1,6 +1,7 @@
 #include "demcore/sim/Preparation.hpp"
 #include "demcore/core/Error.hpp"
 #include "demcore/geometry/CollapseSlab.hpp"
+#include "demcore/geometry/RoughBed.hpp"
 #include "demcore/io/Hdf5.hpp"
 #include "demcore/sim/Setup.hpp"
 #include <chrono>
@@ -84,7 +85,7 @@ ParticleSet insertParticles(const Parameters& p)
     const double a = 1.05*dmax;
     Vec3 lo, hi;
     domain->bounds(p.fillHeight, lo, hi);
-    const bool box = p.geometry == "periodicBox";
+    const bool box = p.geometry == "periodicBox" || p.geometry == "chute";
     // the collapse's rough bed: fixed spheres on the floor, the column's
     // lattice above them (the silo's: the same bed less the spheres over
     // its slot, SlotSilo::roughFloor overrides CollapseSlab's)
@@ -93,6 +94,12 @@ ParticleSet insertParticles(const Parameters& p)
     {
         const auto& slab = dynamic_cast<const CollapseSlab&>(*domain);
         for (const auto& b : slab.roughFloor(dmin, dmax, 0.5, rng()))
+            s.add(b.x, b.radius, p.density, FixedAtRest);
+        zStart += dmax;
+    }
+    if (p.geometry == "chute" && p.walls == "rough") // the same bed, periodic in x too
+    {
+        for (const auto& b : roughBed(p.boxLengthX, p.boxLengthY, true, dmin, dmax, 0.5, rng()))
             s.add(b.x, b.radius, p.density, FixedAtRest);
         zStart += dmax;
     }

@@ -26,6 +26,8 @@ std::shared_ptr<Domain> makeDomain(const Parameters& p, bool still)
     if (p.geometry == "silo") // the outlet is closed while the silo is filled and settles
         return std::make_shared<SlotSilo>(p.siloWidth, p.slabDepth, p.outletWidth, !still,
                                           p.removalDepth*p.meanDiameter, p.maxDiameter());
+    if (p.geometry == "chute") // periodic in x and y, the floor at z = 0, tilted gravity (makeSystem)
+        return std::make_shared<PeriodicBox>(Vec3{p.boxLengthX, p.boxLengthY, 1.0}, true);
     const double lz = p.boxBottomWall ? 1.0 : p.fillHeight;
     return std::make_shared<PeriodicBox>(Vec3{p.boxLengthX, p.boxLengthY, lz}, p.boxBottomWall);
 }
@@ -110,7 +112,11 @@ TimeStepChoice timeStepFor(const Parameters& p)
 System makeSystem(ParticleSet particles, const Parameters& p, bool settling)
 {
     System::Settings s;
-    s.gravity = {0.0, 0.0, -p.gravity};
+    // the chute's run: the bed inclined by theta, so gravity in the bed's
+    // frame has a downslope part g sin(theta) along +x; the packing settles
+    // under vertical gravity (tilted, it would flow instead of settling)
+    const double theta = settling ? 0.0 : p.inclination*M_PI/180.0;
+    s.gravity = {p.gravity*std::sin(theta), 0.0, -p.gravity*std::cos(theta)};
     s.dt = timeStepFor(p).dt;
     s.skin = p.skin*p.meanDiameter;
     s.rotationRate = settling ? 0.0 : rotationRateRad(p);

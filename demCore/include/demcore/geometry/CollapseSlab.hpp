@@ -8,8 +8,8 @@
 // without the gate (it is removed at t = 0, the start of the run).
 // Images: translations by +-W along y.
 #include "demcore/geometry/Domain.hpp"
+#include "demcore/geometry/RoughBed.hpp"
 #include <cstdint>
-#include <random>
 
 namespace demcore
 {
@@ -37,19 +37,14 @@ public:
     std::string describe() const override;
 
     //- One sphere of the bed
-    struct BedSphere { Vec3 x; double radius; };
-    //- The rough bed: spheres resting on the floor (centre at z = r),
-    //  diameters uniform in [dMin, dMax], placed by random sequential
-    //  adsorption (uniform random (x, y), kept when it overlaps no sphere
-    //  placed before, periodic in y) until their discs cover the area
-    //  fraction `coverage` of the floor or `attempts` tries in a row fail.
-    //  CHOICE: one layer touching the floor, coverage 0.5 (the jamming limit
-    //  of random sequential adsorption of equal discs is 0.547): a floor
-    //  bumped on the scale of d, as the fixed-grain beds of Lagree et al.
-    //  (2011) and MercuryDPM's rough walls, with the smooth floor showing
-    //  through its gaps (its friction is geometry.wallFriction)
+    using BedSphere = demcore::BedSphere;
+    //- The rough bed (RoughBed.hpp) on the floor 0 <= x <= L, 0 <= y < W:
+    //  bounded in x by the back and end walls, periodic in y
     std::vector<BedSphere> roughBed(double dMin, double dMax, double coverage,
-                                    std::uint64_t seed, long attempts = 20000) const;
+                                    std::uint64_t seed, long attempts = 20000) const
+    {
+        return demcore::roughBed(L_, W_, false, dMin, dMax, coverage, seed, attempts);
+    }
     //- The fixed spheres the preparation lays on the floor: roughBed here;
     //  a geometry with openings in its floor leaves them free (SlotSilo)
     virtual std::vector<BedSphere> roughFloor(double dMin, double dMax, double coverage,

@@ -48,6 +48,7 @@ struct Parameters
     double siloWidth = 0.06;     //!< slot silo (issue 14): W_s
     double outletWidth = 0.014;  //!< slot silo: D
     double removalDepth = 3.0;   //!< slot silo: parking below this many mean diameters under the floor
+    double inclination = 0.0;    //!< chute: the bed's angle to the horizontal [deg]
     // [particles]
     double meanDiameter = 2.2e-3;
     double diameterRatio = 0.5;

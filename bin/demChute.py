@@ -1,0 +1,587 @@
+#!/usr/bin/python3
+"""The DEM's rheology in a steady inclined-chute flow (demCore runs of a
+geometry.type = "chute" configuration, issue 14): the flow's profiles in
+layers parallel to the bed, the local friction mu = tau/p and inertial
+number I of the bulk, the law beside them, and the bed's slip.
+
+    bin/demChute.py analyse RUN [RUN ...] [--t-start T] [--coefficients NAME=FILE ...] [--out DIR]
+    bin/demChute.py fit DIR [DIR ...] --coefficients FILE [--out DIR]
+
+analyse: RUN are realisations of one chute (the same configuration, other
+seeds). Layers of height d/2 (d the mean diameter) from the floor z = 0;
+every snapshot from --t-start (default: the first snapshot) on, averaged
+over the snapshots and the realisations (ensemble and time average of a
+steady flow), per layer:
+  phi    the solid fraction of the free grains: each sphere cut exactly by
+         the layer's planes (the volume of its segment)
+  u      the downslope velocity: the segment-volume-weighted mean of v_x
+  sigma  the stress, compressive positive: the contact part
+         sum_c f_c (x) b_c times the fraction of the branch's z-extent in
+         the layer, over the layer's volume (the exact line integral of a
+         box kernel in z; the bed's fixed spheres and the floor are the
+         j of their contacts), plus the kinetic part, the segment mass
+         times (v - u)(v - u)
+  p      tr(sigma)/3; tau = -sigma_xz, the downslope shear stress the
+         material above a layer exerts on it (compressive positive, the
+         flow along +x: sigma_xz < 0); mu = tau/p
+  gammaDot  the paper's, half the engineering rate: |du/dz|/2 (central
+         differences over one d), I = gammaDot d/sqrt(p/rho_p), p* = p d/k,
+         pg* = p/(rho_p d g) (physics note, sections 1 and 2)
+In a steady flow the momentum balance fixes sigma_xz/sigma_zz = tan(theta)
+and sigma_zz = rho_p g cos(theta) * integral of phi above: both are printed
+(weightRatio, stressRatioOverTan) as checks of the coarse-graining and of
+the steadiness, with accelerationRatio, the free mass's mean downslope
+acceleration over the window (a straight line through <v_x>(t)) over
+g sin(theta): a flow that accelerates is not steady, and its mu is not
+the law's.
+
+The bulk: the layers at least 2 d above the bed's top (the mean top of its
+spheres, z_b) and at least 2 d below the surface (where phi falls below
+0.3), with phi > 0.4. Its means of mu, I, pg*, and the law's mu (every dry
+correction on) at each layer's (I, p*, pg*) for each dictionary given.
+The bed: the slip speed u_b, the downslope speed of the first layer of
+grains (the layer d/2 thick whose base is z_b), over the surface speed u_s
+(the mean over the top d of the bulk), and basalFriction sigma_xz/sigma_zz
+at z_b. The spread: each realisation's bulk means separately, their sd
+(the realisation-to-realisation error of one run), with the ensemble's
+standard error sd/sqrt(N).
+
+Outputs in --out (default RUN/chute): profile.csv (z, phi, u, sigma_xx,
+sigma_yy, sigma_zz, sigma_xz, weight, p, mu, gammaDot, I, pStar, pgStar,
+bulk, and mu_law_<name>), summary.csv (quantity,value).
+
+fit: DIR are analyse outputs of chutes at several angles. The law's high-I
+branch mu_I = mu_o + (mu_inf - mu_o)/(1 + I_o/I) (paper Eq. (mu(I))) is
+fitted to the bulk layers of all of them, mu_inf and I_o free, every other
+coefficient (mu_o, f_g, f_q, f_p) the dictionary's: least squares of
+ln(mu_DEM/mu_law). Errors: the realisations (each angle's per-realisation
+profiles, refitted one realisation index at a time: the sd of those fits
+over sqrt(N)) and the fit's own (the Jacobian's covariance scaled by the
+residual); the larger is reported. Writes DIR/highInertia.csv and
+DIR/granularCoefficients (the dictionary with mu_inf and I_o replaced and
+their errors in comments).
+"""
+import argparse
+import math
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "tutorials", "tools"))
+import foamFields  # noqa: E402
+import paperRheology  # noqa: E402
+
+COEFFICIENT_KEYS = ("mu_o", "mu_inf", "I_o", "beta", "pStar_o", "aPrime",
+                    "pgStar_o", "alpha_1", "IStar", "a")
+
+
+def read_coefficients(path):
+    """A granularCoefficients dictionary as paperRheology's dict."""
+    values = foamFields.read_dict_scalars(path)
+    missing = [k for k in COEFFICIENT_KEYS if k not in values]
+    if missing:
+        raise SystemExit("demChute: %s: no entry %s (a granularCoefficients "
+                         "dictionary has %s)" % (path, ", ".join(missing),
+                                                 ", ".join(COEFFICIENT_KEYS)))
+    return {k: values[k] for k in COEFFICIENT_KEYS}
+
+
+def parameter(f, key):
+    v = f["parameters"].attrs[key]
+    return v.decode() if isinstance(v, bytes) else v
+
+
+def segment_volume(z, r, lo, hi):
+    """Volume of the spheres (centres z, radii r) between the planes lo and
+    hi: pi (r^2 s - s^3/3) between s = max(lo - z, -r), min(hi - z, r)."""
+    a = np.clip(lo - z, -r, r)
+    b = np.clip(hi - z, -r, r)
+    prim = lambda s: math.pi*(r*r*s - s**3/3.0)  # noqa: E731
+    return np.maximum(prim(b) - prim(a), 0.0)
+
+
+def line_fraction(z1, z2, lo, hi):
+    """Fraction of each segment z1 -> z2 inside [lo, hi) (a horizontal
+    segment counts whole where it lies)."""
+    zmin, zmax = np.minimum(z1, z2), np.maximum(z1, z2)
+    length = zmax - zmin
+    inside = np.clip(np.minimum(zmax, hi) - np.maximum(zmin, lo), 0.0, None)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        f = np.where(length > 1e-14, inside/np.where(length > 1e-14, length, 1.0),
+                     ((zmin >= lo) & (zmin < hi)).astype(float))
+    return f
+
+
+class Layers:
+    def __init__(self, dz, n):
+        self.dz, self.n = dz, n
+        self.lo = np.arange(n)*dz
+        self.z = self.lo + 0.5*dz
+
+
+def snapshot_layers(layers, s, radius, mass, free, area):
+    """Per layer: solid volume, momentum x, kinetic (second moments of v),
+    contact stress (3 x 3), all per unit volume of the layer."""
+    x = s["position"][()]
+    v = s["velocity"][()]
+    n, dz = layers.n, layers.dz
+    vol_layer = area*dz
+    zf, rf, vf, mf = x[free, 2], radius[free], v[free], mass[free]
+    seg = np.array([segment_volume(zf, rf, lo, lo + dz) for lo in layers.lo])  # [n, Nf]
+    frac = seg/(4.0/3.0*math.pi*rf**3)[None, :]
+    solid = seg.sum(axis=1)/vol_layer
+    mom = (frac*mf[None, :]) @ vf/vol_layer          # [n, 3]
+    massL = (frac*mf[None, :]).sum(axis=1)/vol_layer
+    second = np.einsum("kp,pa,pb->kab", frac*mf[None, :], vf, vf)/vol_layer
+    ci = s["contact_i"][()]
+    force = s["contact_force"][()]
+    branch = s["contact_branch"][()]
+    z1 = x[ci, 2]
+    z2 = z1 - branch[:, 2]
+    fb = force[:, :, None]*branch[:, None, :]           # [C, 3, 3]
+    contact = np.zeros((n, 3, 3))
+    top = max(z1.max(), z2.max()) if ci.size else 0.0
+    for k in range(n):
+        if layers.lo[k] > top:
+            break
+        w = line_fraction(z1, z2, layers.lo[k], layers.lo[k] + dz)
+        if w.any():
+            contact[k] = np.einsum("c,cab->ab", w, fb)/vol_layer
+    return solid, massL, mom, second, contact, float((mf*vf[:, 0]).sum()/mf.sum())
+
+
+def analyse_runs(runs, t_start, dz_fraction=0.5):
+    """Ensemble profiles and per-realisation profiles of the chute runs."""
+    files = [h5py.File(os.path.join(r, "snapshots.h5"), "r") for r in runs]
+    f0 = files[0]
+    d = float(parameter(f0, "particles.meanDiameter"))
+    rho_p = float(parameter(f0, "particles.density"))
+    g = float(parameter(f0, "physics.gravity"))
+    k_n = float(parameter(f0, "contact.normalStiffness"))
+    theta = math.radians(float(parameter(f0, "geometry.inclination")))
+    lx = float(parameter(f0, "geometry.boxLengthX"))
+    ly = float(parameter(f0, "geometry.boxLengthY"))
+    h_fill = float(parameter(f0, "geometry.fillHeight"))
+    if parameter(f0, "geometry.type") != "chute":
+        raise SystemExit("demChute: %s is a geometry.type = \"%s\" run, not a "
+                         "chute" % (runs[0], parameter(f0, "geometry.type")))
+    for r, f in zip(runs[1:], files[1:]):
+        for key in ("geometry.inclination", "geometry.boxLengthX",
+                    "geometry.boxLengthY", "particles.meanDiameter"):
+            if abs(float(parameter(f, key)) - float(parameter(f0, key))) > 1e-12:
+                raise SystemExit("demChute: %s has %s = %s, %s has %s: the "
+                                 "realisations of one chute must share it" % (
+                                     r, key, parameter(f, key), runs[0],
+                                     parameter(f0, key)))
+    layers = Layers(dz_fraction*d, int(math.ceil(1.6*h_fill/(dz_fraction*d))))
+    area = lx*ly
+    per_run = []
+    for r, f in zip(runs, files):
+        kind = f["particles/kind"][()]
+        radius = f["particles/radius"][()]
+        mass = f["particles/mass"][()]
+        free = kind == 0
+        names = [n for n in sorted(f["snapshots"].keys())
+                 if f["snapshots"][n].attrs["time"] >= t_start - 1e-9]
+        if len(names) < 2:
+            raise SystemExit("demChute: %s has %d snapshots at t >= %g s (need "
+                             "2 or more; lower --t-start)" % (r, len(names), t_start))
+        acc = None
+        times, means = [], []
+        for n in names:
+            s = f["snapshots"][n]
+            out = snapshot_layers(layers, s, radius, mass, free, area)
+            times.append(float(s.attrs["time"]))
+            means.append(out[5])
+            acc = out[:5] if acc is None else tuple(a + b for a, b in zip(acc, out[:5]))
+        acc = tuple(a/len(names) for a in acc)
+        bed = kind == 1
+        z_bed = float(np.mean(f["snapshots"][names[0]]["position"][()][bed, 2]
+                              + radius[bed])) if bed.any() else 0.0
+        slope = np.polyfit(times, means, 1)[0]
+        per_run.append({"acc": acc, "zBed": z_bed, "acceleration": slope,
+                        "times": times, "meanVx": means, "run": r})
+    material = dict(d=d, rho_p=rho_p, g=g, k_n=k_n, theta=theta, layers=layers)
+    return per_run, material
+
+
+def profiles(acc, material, z_bed):
+    """Profiles from summed layer moments acc."""
+    solid, massL, mom, second, contact = acc
+    d, rho_p, g = material["d"], material["rho_p"], material["g"]
+    theta, layers = material["theta"], material["layers"]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        vel = mom/massL[:, None]
+    vel[~np.isfinite(vel)] = 0.0
+    kinetic = second - massL[:, None, None]*vel[:, :, None]*vel[:, None, :]
+    sigma = contact + kinetic
+    sigma = 0.5*(sigma + np.swapaxes(sigma, 1, 2))
+    p = np.trace(sigma, axis1=1, axis2=2)/3.0
+    u = vel[:, 0]
+    dudz = np.zeros_like(u)
+    dudz[1:-1] = (u[2:] - u[:-2])/(2.0*layers.dz)
+    gdot = 0.5*np.abs(dudz)
+    # the weight above each layer's centre: rho_p g cos(theta) int phi dz
+    above = np.cumsum(solid[::-1])[::-1]*layers.dz - 0.5*solid*layers.dz
+    weight = rho_p*g*math.cos(theta)*above
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mu = -sigma[:, 0, 2]/p
+        inertial = gdot*d/np.sqrt(p/rho_p)
+    present = np.where(solid > 0.3)[0]
+    z_surface = layers.lo[present[-1]] + layers.dz if present.size else 0.0
+    bulk = ((layers.z > z_bed + 2.0*d) & (layers.z < z_surface - 2.0*d)
+            & (solid > 0.4) & (p > 0) & np.isfinite(inertial) & (inertial > 0))
+    bulk[0] = bulk[-1] = False
+    return dict(z=layers.z, phi=solid, u=u, sigma=sigma, p=p, mu=mu,
+                gammaDot=gdot, I=inertial, pStar=p*d/material["k_n"],
+                pgStar=p/(rho_p*d*g), weight=weight, bulk=bulk,
+                zSurface=z_surface)
+
+
+def law_mu(prof, c):
+    return np.array([paperRheology.friction(I, ps, pg, 0.0, c=c)
+                     if b else float("nan")
+                     for I, ps, pg, b in zip(prof["I"], prof["pStar"],
+                                             prof["pgStar"], prof["bulk"])])
+
+
+def bulk_means(prof):
+    b = prof["bulk"]
+    return dict(mu=float(np.mean(prof["mu"][b])), I=float(np.mean(prof["I"][b])),
+                pgStar=float(np.mean(prof["pgStar"][b])),
+                phi=float(np.mean(prof["phi"][b])))
+
+
+def basal(prof, z_bed, d, layers):
+    """Slip speed of the first layer of grains over the surface speed, and
+    sigma_xz/sigma_zz at the bed's top."""
+    z = prof["z"]
+    first = (z > z_bed) & (z < z_bed + 0.5*d + 1e-12)
+    b = np.where(prof["bulk"])[0]
+    top = (z > prof["zSurface"] - 3.0*d) & (z < prof["zSurface"] - 2.0*d)
+    u_b = float(np.mean(prof["u"][first])) if first.any() else float("nan")
+    u_s = float(np.mean(prof["u"][top])) if top.any() else float(prof["u"][b[-1]])
+    k = int(np.argmin(np.abs(z - z_bed)))
+    s = prof["sigma"]
+    return u_b, u_s, float(-s[k, 0, 2]/s[k, 2, 2])
+
+
+def mean_sd(values):
+    v = np.asarray(values, dtype=float)
+    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else float("nan")
+
+
+def write_csv(path, head, rows):
+    with open(path, "w") as f:
+        f.write(",".join(head) + "\n")
+        for r in rows:
+            f.write(",".join(r if isinstance(r, str) else "%.8g" % r
+                             if isinstance(r, float) else str(r) for r in r) + "\n")
+
+
+def command_analyse(args):
+    per_run, material = analyse_runs(args.runs, args.t_start)
+    d, theta, layers = material["d"], material["theta"], material["layers"]
+    laws = []
+    for item in args.coefficients or []:
+        name, _, path = item.partition("=")
+        if not path:
+            raise SystemExit("demChute: --coefficients %s: expected NAME=FILE" % item)
+        laws.append((name, read_coefficients(path)))
+    n = len(per_run)
+    ensemble = tuple(sum(r["acc"][i] for r in per_run)/n for i in range(5))
+    z_bed = float(np.mean([r["zBed"] for r in per_run]))
+    prof = profiles(ensemble, material, z_bed)
+    if not prof["bulk"].any():
+        raise SystemExit("demChute: %s: no bulk layer (the flow is thinner than "
+                         "4 d, or stopped): nothing written" % args.runs[0])
+    out = args.out or os.path.join(args.runs[0], "chute")
+    os.makedirs(out, exist_ok=True)
+    mu_laws = [(name, law_mu(prof, c)) for name, c in laws]
+    head = ["z", "phi", "u", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xz",
+            "weight", "p", "mu", "gammaDot", "I", "pStar", "pgStar", "bulk"] + [
+                "mu_law_" + name for name, _ in mu_laws]
+    rows = []
+    for k in range(layers.n):
+        s = prof["sigma"][k]
+        rows.append([float(prof["z"][k]), float(prof["phi"][k]), float(prof["u"][k]),
+                     float(s[0, 0]), float(s[1, 1]), float(s[2, 2]), float(s[0, 2]),
+                     float(prof["weight"][k]), float(prof["p"][k]), float(prof["mu"][k]),
+                     float(prof["gammaDot"][k]), float(prof["I"][k]),
+                     float(prof["pStar"][k]), float(prof["pgStar"][k]),
+                     int(prof["bulk"][k])] + [float(m[k]) for _, m in mu_laws])
+    write_csv(os.path.join(out, "profile.csv"), head, rows)
+    bm = bulk_means(prof)
+    b = prof["bulk"]
+    per = [profiles(r["acc"], material, r["zBed"]) for r in per_run]
+    per_bulk = [bulk_means(q) for q in per if q["bulk"].any()]
+    mu_mean, mu_sd = mean_sd([q["mu"] for q in per_bulk])
+    i_mean, i_sd = mean_sd([q["I"] for q in per_bulk])
+    u_b, u_s, friction = basal(prof, z_bed, d, layers)
+    slips = [basal(q, r["zBed"], d, layers) for q, r in zip(per, per_run)]
+    slip_mean, slip_sd = mean_sd([a/b_ for a, b_, _ in slips])
+    g_sin = material["g"]*math.sin(theta)
+    acc_mean, acc_sd = mean_sd([r["acceleration"]/g_sin for r in per_run])
+    summary = [
+        ("inclination", math.degrees(theta)), ("tanTheta", math.tan(theta)),
+        ("realisations", n), ("tStart", args.t_start),
+        ("snapshots", len(per_run[0]["times"])),
+        ("meanDiameter", d), ("bedTop", z_bed), ("surface", prof["zSurface"]),
+        ("flowDepthOverD", (prof["zSurface"] - z_bed)/d),
+        ("bulkLayers", int(b.sum())),
+        ("muBulk", bm["mu"]), ("muBulkSd", mu_sd), ("muBulkSem", mu_sd/math.sqrt(n)),
+        ("IBulk", bm["I"]), ("IBulkSd", i_sd), ("IBulkSem", i_sd/math.sqrt(n)),
+        ("pgStarBulk", bm["pgStar"]), ("phiBulk", bm["phi"]),
+        ("stressRatioOverTan", float(np.mean(-prof["sigma"][b, 0, 2]
+                                             / prof["sigma"][b, 2, 2]))/math.tan(theta)),
+        ("weightRatio", float(np.mean(prof["sigma"][b, 2, 2]/prof["weight"][b]))),
+        ("normalStressRatioXX", float(np.mean(prof["sigma"][b, 0, 0]/prof["sigma"][b, 2, 2]))),
+        ("accelerationRatio", acc_mean), ("accelerationRatioSd", acc_sd),
+        ("slipSpeed", u_b), ("surfaceSpeed", u_s), ("slipRatio", u_b/u_s),
+        ("slipRatioSd", slip_sd), ("basalFriction", friction),
+    ]
+    for name, m in mu_laws:
+        summary.append(("muLaw_" + name, float(np.nanmean(m[b]))))
+        summary.append(("muOverLaw_" + name, float(np.nanmean(prof["mu"][b]/m[b]))))
+    write_csv(os.path.join(out, "summary.csv"), ["quantity", "value"],
+              [(k, float(v) if not isinstance(v, int) else v) for k, v in summary])
+    # the per-realisation bulk layers, for the fit's error
+    np.savez(os.path.join(out, "realisations.npz"),
+             **{"r%d_%s" % (i, key): q[key] for i, q in enumerate(per)
+                for key in ("I", "pStar", "pgStar", "mu", "bulk")})
+    print("demChute: theta = %.2f deg (tan %.4f), %d realisation(s): bulk mu = %.4f "
+          "+- %.4f (sd), I = %.4f +- %.4f, pg* %.1f, phi %.3f; sigma_xz/sigma_zz / tan = "
+          "%.3f, sigma_zz / weight = %.3f, acceleration / g sin = %.4f; slip u_b/u_s = "
+          "%.3f" % (math.degrees(theta), math.tan(theta), n, bm["mu"], mu_sd, bm["I"],
+                    i_sd, bm["pgStar"], bm["phi"], dict(summary)["stressRatioOverTan"],
+                    dict(summary)["weightRatio"], acc_mean, u_b/u_s))
+    for name, m in mu_laws:
+        print("demChute:   law %s: mu = %.4f, mu_DEM/mu_law = %.3f" % (
+            name, float(np.nanmean(m[b])), float(np.nanmean(prof["mu"][b]/m[b]))))
+    print("demChute: wrote %s/profile.csv, summary.csv" % out)
+
+
+def chute_config(template, theta, seed, path):
+    """TEMPLATE's text with geometry.inclination = THETA and run.seed = SEED
+    (the template must set the first and not the second)."""
+    import re
+    with open(template) as f:
+        text = f.read()
+    text, n = re.subn(r"^inclination\s*=.*$", "inclination = %r" % float(theta), text,
+                      flags=re.M)
+    if n != 1:
+        raise SystemExit("demChute: %s: needs one line 'inclination = ...' in "
+                         "[geometry] (found %d)" % (template, n))
+    if re.search(r"^seed\s*=", text, flags=re.M):
+        raise SystemExit("demChute: %s sets run.seed already; --seeds makes the "
+                         "realisations" % template)
+    text, n = re.subn(r"^\[run\][^\n]*\n", lambda m: m.group(0) + "seed = %d\n" % seed,
+                      text, count=1, flags=re.M)
+    if n != 1:
+        raise SystemExit("demChute: %s: no [run] table" % template)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def parse_list(text, kind, name, lo, hi):
+    try:
+        values = [kind(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise SystemExit("demChute: %s %s: expected a comma-separated list" % (name, text))
+    bad = [v for v in values if not lo <= v <= hi]
+    if not values or bad:
+        raise SystemExit("demChute: %s %s: each value must lie in [%g, %g]" % (
+            name, text, lo, hi))
+    return values
+
+
+def command_run(args):
+    """The DEM runs (resumed where a run folder holds a checkpoint), two
+    at a time, then analyse per angle and fit."""
+    import subprocess
+    import time
+    angles = parse_list(args.angles, float, "--angles", 0.1, 44.9)
+    seeds = parse_list(args.seeds, int, "--seeds", 1, 2**31)
+    demcore = args.demcore or os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                           "..", "build", "demCore", "demCore")
+    os.makedirs(args.out, exist_ok=True)
+    tasks = []
+    for a in angles:
+        for sd in seeds:
+            name = "theta%g.seed%d" % (a, sd)
+            cfg = chute_config(args.config, a, sd, os.path.join(args.out, name + ".toml"))
+            tasks.append((name, cfg, os.path.join(args.out, name)))
+    running, t0 = [], time.time()
+    while tasks or running:
+        while tasks and len(running) < args.jobs:
+            name, cfg, d = tasks.pop(0)
+            log = open(d + ".log", "w")
+            running.append((name, subprocess.Popen([demcore, "run", cfg, "-d", d, "--log"],
+                                                   stdout=log, stderr=subprocess.STDOUT),
+                            log, time.time()))
+        time.sleep(1.0)
+        for item in list(running):
+            name, proc, log, start = item
+            if proc.poll() is None:
+                continue
+            log.close()
+            running.remove(item)
+            if proc.returncode != 0:
+                raise SystemExit("demChute: the DEM run %s failed (exit %d): see %s.log" % (
+                    name, proc.returncode, os.path.join(args.out, name)))
+            print("demChute: DEM %s done in %.0f s wall" % (name, time.time() - start),
+                  flush=True)
+    print("demChute: DEM runs done in %.0f s wall" % (time.time() - t0))
+    outs = []
+    for a in angles:
+        out = os.path.join(args.out, "theta%g" % a)
+        command_analyse(argparse.Namespace(
+            runs=[os.path.join(args.out, "theta%g.seed%d" % (a, sd)) for sd in seeds],
+            t_start=args.t_start, coefficients=args.law, out=out))
+        outs.append(out)
+    if args.coefficients:
+        command_fit(argparse.Namespace(dirs=outs, coefficients=args.coefficients,
+                                       out=os.path.join(args.out, "fit")))
+
+
+def law_with(c, mu_inf, i_o):
+    q = dict(c)
+    q["mu_inf"], q["I_o"] = mu_inf, i_o
+    return q
+
+
+def fit_branch(data, c, start):
+    """Least squares of ln(mu_DEM/mu_law) over the layers DATA (I, p*, pg*,
+    mu) with mu_inf, I_o free; returns (mu_inf, I_o), the covariance of the
+    two from the Jacobian scaled by the residual, and the residuals."""
+    from scipy.optimize import least_squares
+    I, ps, pg, mu = data
+
+    def residual(q):
+        cc = law_with(c, q[0], math.exp(q[1]))
+        return np.log(mu) - np.log([paperRheology.friction(a, b, e, 0.0, c=cc)
+                                    for a, b, e in zip(I, ps, pg)])
+    r = least_squares(residual, [start[0], math.log(start[1])],
+                      bounds=([c["mu_o"] + 1e-3, math.log(1e-4)], [2.0, math.log(10.0)]))
+    dof = max(1, len(mu) - 2)
+    s2 = float((r.fun**2).sum())/dof
+    try:
+        cov = np.linalg.inv(r.jac.T @ r.jac)*s2
+    except np.linalg.LinAlgError:
+        cov = np.full((2, 2), float("nan"))
+    mu_inf, i_o = float(r.x[0]), math.exp(r.x[1])
+    # the covariance of (mu_inf, ln I_o) to (mu_inf, I_o)
+    jac = np.diag([1.0, i_o])
+    return (mu_inf, i_o), jac @ cov @ jac, r.fun
+
+
+def command_fit(args):
+    c = read_coefficients(args.coefficients)
+    layers, per_index = [], {}
+    angles = []
+    for d in args.dirs:
+        rows = list(__import__("csv").DictReader(open(os.path.join(d, "profile.csv"))))
+        summ = {r["quantity"]: float(r["value"]) for r in
+                __import__("csv").DictReader(open(os.path.join(d, "summary.csv")))}
+        angles.append((summ["inclination"], summ["accelerationRatio"]))
+        for r in rows:
+            if int(r["bulk"]):
+                layers.append([float(r[k]) for k in ("I", "pStar", "pgStar", "mu")])
+        z = np.load(os.path.join(d, "realisations.npz"))
+        i = 0
+        while "r%d_I" % i in z:
+            b = z["r%d_bulk" % i].astype(bool) & (z["r%d_mu" % i] > 0)
+            per_index.setdefault(i, []).extend(
+                np.stack([z["r%d_%s" % (i, k)][b] for k in ("I", "pStar", "pgStar", "mu")],
+                         axis=1).tolist())
+            i += 1
+    if len(layers) < 3:
+        raise SystemExit("demChute: fit: %d bulk layers in %s (need 3 or more)" % (
+            len(layers), ", ".join(args.dirs)))
+    data = np.array(layers).T
+    before = np.log(data[3]) - np.log([paperRheology.friction(a, b, e, 0.0, c=c)
+                                        for a, b, e in data[:3].T])
+    (mu_inf, i_o), cov, after = fit_branch(data, c, (c["mu_inf"], c["I_o"]))
+    fits = []
+    for i in sorted(per_index):
+        if len(per_index[i]) >= 3:
+            fits.append(fit_branch(np.array(per_index[i]).T, c, (mu_inf, i_o))[0])
+    n = len(fits)
+    if n >= 2:
+        f = np.array(fits)
+        sem = f.std(axis=0, ddof=1)/math.sqrt(n)
+        sd = f.std(axis=0, ddof=1)
+    else:
+        sem = sd = np.array([float("nan")]*2)
+    jac_err = np.sqrt(np.diag(cov))
+    err = np.fmax(np.nan_to_num(sem, nan=0.0), jac_err)
+    os.makedirs(args.out, exist_ok=True)
+    rows = [("mu_inf", mu_inf, err[0]), ("I_o", i_o, err[1]),
+            ("mu_infRealisationSd", sd[0], float("nan")), ("I_oRealisationSd", sd[1], float("nan")),
+            ("mu_infRealisationSem", sem[0], float("nan")), ("I_oRealisationSem", sem[1], float("nan")),
+            ("mu_infJacobianError", jac_err[0], float("nan")), ("I_oJacobianError", jac_err[1], float("nan")),
+            ("correlation", cov[0, 1]/math.sqrt(cov[0, 0]*cov[1, 1]), float("nan")),
+            ("layers", len(layers), float("nan")), ("angles", len(args.dirs), float("nan")),
+            ("realisations", n, float("nan")),
+            ("rmsLogResidualBefore", float(np.sqrt(np.mean(before**2))), float("nan")),
+            ("rmsLogResidualAfter", float(np.sqrt(np.mean(after**2))), float("nan")),
+            ("meanMuOverLawBefore", float(np.mean(np.exp(before))), float("nan")),
+            ("meanMuOverLawAfter", float(np.mean(np.exp(after))), float("nan"))]
+    for a, acc in angles:
+        rows.append(("accelerationRatio_theta%g" % a, acc, float("nan")))
+    write_csv(os.path.join(args.out, "highInertia.csv"), ["quantity", "value", "error"],
+              [(k, float(v), float(e)) for k, v, e in rows])
+    import re
+    text = open(args.coefficients).read()
+    for key, value, e in (("mu_inf", mu_inf, err[0]), ("I_o", i_o, err[1])):
+        text, k = re.subn(r"^(\s*%s\s+)[^;\n]+;[^\n]*$" % key,
+                          lambda m, v=value, e=e, key=key: "%s%.6g;%s// +- %.2g, bin/demChute.py fit "
+                          "(chute, %d angles, %d realisations)" % (
+                              m.group(1), v, " "*max(1, 11 - len("%.6g;" % v)), e,
+                              len(args.dirs), n), text, flags=re.M)
+        if k != 1:
+            raise SystemExit("demChute: fit: %s: no single line '%s value;'" % (
+                args.coefficients, key))
+    with open(os.path.join(args.out, "granularCoefficients"), "w") as f:
+        f.write(text)
+    print("demChute: fit over %d bulk layers of %d chutes: mu_inf = %.4f +- %.4f, I_o = "
+          "%.4f +- %.4f (realisations: sd %.4f / %.4f over %d; Jacobian %.4f / %.4f); rms "
+          "ln(mu_DEM/mu_law) %.4f -> %.4f" % (len(layers), len(args.dirs), mu_inf, err[0],
+                                             i_o, err[1], sd[0], sd[1], n, jac_err[0],
+                                             jac_err[1], rows[12][1], rows[13][1]))
+    print("demChute: wrote %s/highInertia.csv, granularCoefficients" % args.out)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+    a = sub.add_parser("analyse")
+    a.add_argument("runs", nargs="+")
+    a.add_argument("--t-start", type=float, default=0.0)
+    a.add_argument("--coefficients", action="append")
+    a.add_argument("--out")
+    f = sub.add_parser("fit")
+    f.add_argument("dirs", nargs="+")
+    f.add_argument("--coefficients", required=True)
+    f.add_argument("--out", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--angles", default="10,11,12,13,14")
+    r.add_argument("--seeds", default="1,2,3")
+    r.add_argument("--config", default=os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "demCore", "cases", "chute.toml"))
+    r.add_argument("--out", required=True)
+    r.add_argument("--jobs", type=int, default=2)
+    r.add_argument("--t-start", type=float, default=4.0)
+    r.add_argument("--demcore")
+    r.add_argument("--law", action="append", help="NAME=FILE, the law beside the DEM")
+    r.add_argument("--coefficients", help="the dictionary whose mu_inf, I_o the fit replaces")
+    args = ap.parse_args(argv)
+    {"analyse": command_analyse, "fit": command_fit, "run": command_run}[args.command](args)
+
+
+if __name__ == "__main__":
+    main()
