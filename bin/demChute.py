@@ -5,7 +5,14 @@ layers parallel to the bed, the local friction mu = tau/p and inertial
 number I of the bulk, the law beside them, and the bed's slip.
 
     bin/demChute.py analyse RUN [RUN ...] [--t-start T] [--coefficients NAME=FILE ...] [--out DIR]
-    bin/demChute.py fit DIR [DIR ...] --coefficients FILE [--out DIR]
+    bin/demChute.py fit DIR [DIR ...] --coefficients FILE --out DIR [--max-acceleration A]
+    bin/demChute.py run --out DIR [--angles 10,11,12,13,14] [--seeds 1,2,3] [--jobs 2]
+                        [--law NAME=FILE ...] [--coefficients FILE] [--t-start 4]
+
+run: the DEM of demCore/cases/chute.toml (or --config) at each angle and
+seed (DIR/theta<A>.seed<S>, resumed from its checkpoint), then analyse per
+angle (DIR/theta<A>, against each --law) and, with --coefficients, fit
+(DIR/fit).
 
 analyse: RUN are realisations of one chute (the same configuration, other
 seeds). Layers of height d/2 (d the mean diameter) from the floor z = 0;
@@ -20,7 +27,8 @@ steady flow), per layer:
          the layer, over the layer's volume (the exact line integral of a
          box kernel in z; the bed's fixed spheres and the floor are the
          j of their contacts), plus the kinetic part, the segment mass
-         times (v - u)(v - u)
+         times (v - u)(v - u) with u the layer's mean velocity in the same
+         snapshot
   p      tr(sigma)/3; tau = -sigma_xz, the downslope shear stress the
          material above a layer exerts on it (compressive positive, the
          flow along +x: sigma_xz < 0); mu = tau/p
@@ -46,11 +54,21 @@ at z_b. The spread: each realisation's bulk means separately, their sd
 (the realisation-to-realisation error of one run), with the ensemble's
 standard error sd/sqrt(N).
 
+The law's speed: at each layer the I where the law's mu equals tan(theta)
+at the DEM's p* and pg* (none where tan(theta) exceeds the law's mu at
+I -> infinity), du/dz = 2 I sqrt(p/rho_p)/d, integrated upwards from the
+DEM's speed of the first layer: the velocity profile the law predicts for
+this chute given its pressure and its slip (u_law_<name>; at the surface
+surfaceSpeedLaw_<name>, with surfaceSpeedOverLaw_<name> = DEM/law).
+
 Outputs in --out (default RUN/chute): profile.csv (z, phi, u, sigma_xx,
 sigma_yy, sigma_zz, sigma_xz, weight, p, mu, gammaDot, I, pStar, pgStar,
-bulk, and mu_law_<name>), summary.csv (quantity,value).
+bulk, mu_law_<name>, u_law_<name>), summary.csv (quantity,value).
 
-fit: DIR are analyse outputs of chutes at several angles. The law's high-I
+fit: DIR are analyse outputs of chutes at several angles; a chute whose
+accelerationRatio exceeds --max-acceleration (default 0.03) is left out
+(it is not steady: at 15 deg the layer of chute.toml speeds up at 30 % of
+g sin(theta)), and the fit says so. The law's high-I
 branch mu_I = mu_o + (mu_inf - mu_o)/(1 + I_o/I) (paper Eq. (mu(I))) is
 fitted to the bulk layers of all of them, mu_inf and I_o free, every other
 coefficient (mu_o, f_g, f_q, f_p) the dictionary's: least squares of
@@ -123,8 +141,9 @@ class Layers:
 
 
 def snapshot_layers(layers, s, radius, mass, free, area):
-    """Per layer: solid volume, momentum x, kinetic (second moments of v),
-    contact stress (3 x 3), all per unit volume of the layer."""
+    """Per layer: solid fraction, mass, momentum, kinetic stress (3 x 3,
+    about the layer's mean velocity in this snapshot), contact stress
+    (3 x 3), all per unit volume of the layer; and the mean v_x."""
     x = s["position"][()]
     v = s["velocity"][()]
     n, dz = layers.n, layers.dz
@@ -136,6 +155,14 @@ def snapshot_layers(layers, s, radius, mass, free, area):
     mom = (frac*mf[None, :]) @ vf/vol_layer          # [n, 3]
     massL = (frac*mf[None, :]).sum(axis=1)/vol_layer
     second = np.einsum("kp,pa,pb->kab", frac*mf[None, :], vf, vf)/vol_layer
+    # the kinetic stress about this snapshot's mean speed of the layer: an
+    # average of second moments over a window in which the flow still
+    # speeds up would add the drift's variance (a mean speed growing by
+    # 0.1 m/s in the window: about 1 % of p in these chutes)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        vel = mom/massL[:, None]
+    vel[~np.isfinite(vel)] = 0.0
+    kinetic = second - massL[:, None, None]*vel[:, :, None]*vel[:, None, :]
     ci = s["contact_i"][()]
     force = s["contact_force"][()]
     branch = s["contact_branch"][()]
@@ -150,7 +177,7 @@ def snapshot_layers(layers, s, radius, mass, free, area):
         w = line_fraction(z1, z2, layers.lo[k], layers.lo[k] + dz)
         if w.any():
             contact[k] = np.einsum("c,cab->ab", w, fb)/vol_layer
-    return solid, massL, mom, second, contact, float((mf*vf[:, 0]).sum()/mf.sum())
+    return solid, massL, mom, kinetic, contact, float((mf*vf[:, 0]).sum()/mf.sum())
 
 
 def analyse_runs(runs, t_start, dz_fraction=0.5):
@@ -210,13 +237,12 @@ def analyse_runs(runs, t_start, dz_fraction=0.5):
 
 def profiles(acc, material, z_bed):
     """Profiles from summed layer moments acc."""
-    solid, massL, mom, second, contact = acc
+    solid, massL, mom, kinetic, contact = acc
     d, rho_p, g = material["d"], material["rho_p"], material["g"]
     theta, layers = material["theta"], material["layers"]
     with np.errstate(invalid="ignore", divide="ignore"):
         vel = mom/massL[:, None]
     vel[~np.isfinite(vel)] = 0.0
-    kinetic = second - massL[:, None, None]*vel[:, :, None]*vel[:, None, :]
     sigma = contact + kinetic
     sigma = 0.5*(sigma + np.swapaxes(sigma, 1, 2))
     p = np.trace(sigma, axis1=1, axis2=2)/3.0
@@ -246,6 +272,43 @@ def law_mu(prof, c):
                      if b else float("nan")
                      for I, ps, pg, b in zip(prof["I"], prof["pStar"],
                                              prof["pgStar"], prof["bulk"])])
+
+
+def law_inertial_number(c, tan_theta, p_star, pg_star):
+    """The I at which the law's mu (dry, every correction) equals
+    tan(theta) at this pressure: mu grows with I, so one root or none (nan:
+    tan(theta) at or above the law's mu at I -> infinity, where the law
+    lets the layer accelerate)."""
+    from scipy.optimize import brentq
+    f = lambda q: paperRheology.friction(math.exp(q), p_star, pg_star, 0.0, c=c) - tan_theta  # noqa: E731
+    lo, hi = math.log(1e-9), math.log(1e3)
+    if not f(lo) < 0.0 < f(hi):
+        return float("nan")
+    return math.exp(brentq(f, lo, hi, xtol=1e-12))
+
+
+def law_speed(prof, c, theta, z_bed, d, rho_p):
+    """The downslope speed the law gives in the DEM's chute: at every layer
+    from the first one above the bed to the surface, the I of
+    law_inertial_number at the DEM's p* and pg*, du/dz = 2 I sqrt(p/rho_p)/d
+    (the paper's gammaDot is half du/dz), integrated upwards (trapezoids)
+    from the DEM's speed of the first layer (its slip on the bed)."""
+    z, u = prof["z"], prof["u"]
+    out = np.full(z.size, float("nan"))
+    first = np.where((z > z_bed) & (prof["phi"] > 0.3))[0]
+    if first.size == 0:
+        return out
+    k0 = int(first[0])
+    top = np.where(prof["phi"] > 0.3)[0][-1]
+    dudz = np.full(z.size, float("nan"))
+    for k in range(k0, top + 1):
+        if prof["p"][k] > 0:
+            I = law_inertial_number(c, math.tan(theta), prof["pStar"][k], prof["pgStar"][k])
+            dudz[k] = 2.0*I*math.sqrt(prof["p"][k]/rho_p)/d
+    out[k0] = u[k0]
+    for k in range(k0 + 1, top + 1):
+        out[k] = out[k - 1] + 0.5*(dudz[k - 1] + dudz[k])*(z[k] - z[k - 1])
+    return out
 
 
 def bulk_means(prof):
@@ -301,9 +364,11 @@ def command_analyse(args):
     out = args.out or os.path.join(args.runs[0], "chute")
     os.makedirs(out, exist_ok=True)
     mu_laws = [(name, law_mu(prof, c)) for name, c in laws]
+    u_laws = [(name, law_speed(prof, c, theta, z_bed, d, material["rho_p"]))
+              for name, c in laws]
     head = ["z", "phi", "u", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xz",
             "weight", "p", "mu", "gammaDot", "I", "pStar", "pgStar", "bulk"] + [
-                "mu_law_" + name for name, _ in mu_laws]
+                "mu_law_" + name for name, _ in mu_laws] + ["u_law_" + name for name, _ in u_laws]
     rows = []
     for k in range(layers.n):
         s = prof["sigma"][k]
@@ -312,7 +377,8 @@ def command_analyse(args):
                      float(prof["weight"][k]), float(prof["p"][k]), float(prof["mu"][k]),
                      float(prof["gammaDot"][k]), float(prof["I"][k]),
                      float(prof["pStar"][k]), float(prof["pgStar"][k]),
-                     int(prof["bulk"][k])] + [float(m[k]) for _, m in mu_laws])
+                     int(prof["bulk"][k])] + [float(m[k]) for _, m in mu_laws]
+                    + [float(q[k]) for _, q in u_laws])
     write_csv(os.path.join(out, "profile.csv"), head, rows)
     bm = bulk_means(prof)
     b = prof["bulk"]
@@ -343,9 +409,15 @@ def command_analyse(args):
         ("slipSpeed", u_b), ("surfaceSpeed", u_s), ("slipRatio", u_b/u_s),
         ("slipRatioSd", slip_sd), ("basalFriction", friction),
     ]
-    for name, m in mu_laws:
+    z = prof["z"]
+    top = (z > prof["zSurface"] - 3.0*d) & (z < prof["zSurface"] - 2.0*d)
+    for (name, m), (_, q) in zip(mu_laws, u_laws):
         summary.append(("muLaw_" + name, float(np.nanmean(m[b]))))
         summary.append(("muOverLaw_" + name, float(np.nanmean(prof["mu"][b]/m[b]))))
+        # nan where the law has no steady flow at this angle and pressure
+        u_top = float(np.mean(q[top])) if top.any() else float("nan")
+        summary.append(("surfaceSpeedLaw_" + name, u_top))
+        summary.append(("surfaceSpeedOverLaw_" + name, u_s/u_top))
     write_csv(os.path.join(out, "summary.csv"), ["quantity", "value"],
               [(k, float(v) if not isinstance(v, int) else v) for k, v in summary])
     # the per-realisation bulk layers, for the fit's error
@@ -358,9 +430,12 @@ def command_analyse(args):
           "%.3f" % (math.degrees(theta), math.tan(theta), n, bm["mu"], mu_sd, bm["I"],
                     i_sd, bm["pgStar"], bm["phi"], dict(summary)["stressRatioOverTan"],
                     dict(summary)["weightRatio"], acc_mean, u_b/u_s))
+    table = dict(summary)
     for name, m in mu_laws:
-        print("demChute:   law %s: mu = %.4f, mu_DEM/mu_law = %.3f" % (
-            name, float(np.nanmean(m[b])), float(np.nanmean(prof["mu"][b]/m[b]))))
+        print("demChute:   law %s: mu = %.4f, mu_DEM/mu_law = %.3f; surface speed %.4f m/s "
+              "(DEM %.4f, the law's from the DEM's slip and pressure)" % (
+                  name, float(np.nanmean(m[b])), float(np.nanmean(prof["mu"][b]/m[b])),
+                  table["surfaceSpeedLaw_" + name], u_s))
     print("demChute: wrote %s/profile.csv, summary.csv" % out)
 
 
@@ -445,7 +520,8 @@ def command_run(args):
         outs.append(out)
     if args.coefficients:
         command_fit(argparse.Namespace(dirs=outs, coefficients=args.coefficients,
-                                       out=os.path.join(args.out, "fit")))
+                                       out=os.path.join(args.out, "fit"),
+                                       max_acceleration=args.max_acceleration))
 
 
 def law_with(c, mu_inf, i_o):
@@ -483,11 +559,18 @@ def command_fit(args):
     c = read_coefficients(args.coefficients)
     layers, per_index = [], {}
     angles = []
+    used = []
     for d in args.dirs:
         rows = list(__import__("csv").DictReader(open(os.path.join(d, "profile.csv"))))
         summ = {r["quantity"]: float(r["value"]) for r in
                 __import__("csv").DictReader(open(os.path.join(d, "summary.csv")))}
         angles.append((summ["inclination"], summ["accelerationRatio"]))
+        if abs(summ["accelerationRatio"]) > args.max_acceleration:
+            print("demChute: fit: %s left out: its mean acceleration is %.3f g sin(theta) "
+                  "(> --max-acceleration %g): not a steady flow" % (
+                      d, summ["accelerationRatio"], args.max_acceleration))
+            continue
+        used.append(d)
         for r in rows:
             if int(r["bulk"]):
                 layers.append([float(r[k]) for k in ("I", "pStar", "pgStar", "mu")])
@@ -500,8 +583,8 @@ def command_fit(args):
                          axis=1).tolist())
             i += 1
     if len(layers) < 3:
-        raise SystemExit("demChute: fit: %d bulk layers in %s (need 3 or more)" % (
-            len(layers), ", ".join(args.dirs)))
+        raise SystemExit("demChute: fit: %d bulk layers in the steady chutes of %s (need "
+                         "3 or more)" % (len(layers), ", ".join(args.dirs)))
     data = np.array(layers).T
     before = np.log(data[3]) - np.log([paperRheology.friction(a, b, e, 0.0, c=c)
                                         for a, b, e in data[:3].T])
@@ -525,7 +608,7 @@ def command_fit(args):
             ("mu_infRealisationSem", sem[0], float("nan")), ("I_oRealisationSem", sem[1], float("nan")),
             ("mu_infJacobianError", jac_err[0], float("nan")), ("I_oJacobianError", jac_err[1], float("nan")),
             ("correlation", cov[0, 1]/math.sqrt(cov[0, 0]*cov[1, 1]), float("nan")),
-            ("layers", len(layers), float("nan")), ("angles", len(args.dirs), float("nan")),
+            ("layers", len(layers), float("nan")), ("angles", len(used), float("nan")),
             ("realisations", n, float("nan")),
             ("rmsLogResidualBefore", float(np.sqrt(np.mean(before**2))), float("nan")),
             ("rmsLogResidualAfter", float(np.sqrt(np.mean(after**2))), float("nan")),
@@ -542,7 +625,7 @@ def command_fit(args):
                           lambda m, v=value, e=e, key=key: "%s%.6g;%s// +- %.2g, bin/demChute.py fit "
                           "(chute, %d angles, %d realisations)" % (
                               m.group(1), v, " "*max(1, 11 - len("%.6g;" % v)), e,
-                              len(args.dirs), n), text, flags=re.M)
+                              len(used), n), text, flags=re.M)
         if k != 1:
             raise SystemExit("demChute: fit: %s: no single line '%s value;'" % (
                 args.coefficients, key))
@@ -550,7 +633,7 @@ def command_fit(args):
         f.write(text)
     print("demChute: fit over %d bulk layers of %d chutes: mu_inf = %.4f +- %.4f, I_o = "
           "%.4f +- %.4f (realisations: sd %.4f / %.4f over %d; Jacobian %.4f / %.4f); rms "
-          "ln(mu_DEM/mu_law) %.4f -> %.4f" % (len(layers), len(args.dirs), mu_inf, err[0],
+          "ln(mu_DEM/mu_law) %.4f -> %.4f" % (len(layers), len(used), mu_inf, err[0],
                                              i_o, err[1], sd[0], sd[1], n, jac_err[0],
                                              jac_err[1], rows[12][1], rows[13][1]))
     print("demChute: wrote %s/highInertia.csv, granularCoefficients" % args.out)
@@ -568,6 +651,9 @@ def main(argv=None):
     f.add_argument("dirs", nargs="+")
     f.add_argument("--coefficients", required=True)
     f.add_argument("--out", required=True)
+    f.add_argument("--max-acceleration", type=float, default=0.03,
+                   help="leave out chutes whose mean acceleration exceeds this fraction of "
+                        "g sin(theta) (default 0.03)")
     r = sub.add_parser("run")
     r.add_argument("--angles", default="10,11,12,13,14")
     r.add_argument("--seeds", default="1,2,3")
@@ -579,6 +665,7 @@ def main(argv=None):
     r.add_argument("--demcore")
     r.add_argument("--law", action="append", help="NAME=FILE, the law beside the DEM")
     r.add_argument("--coefficients", help="the dictionary whose mu_inf, I_o the fit replaces")
+    r.add_argument("--max-acceleration", type=float, default=0.03)
     args = ap.parse_args(argv)
     {"analyse": command_analyse, "fit": command_fit, "run": command_run}[args.command](args)
 

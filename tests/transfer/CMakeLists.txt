@@ -55,6 +55,10 @@ transfer_add_script(collapseSetup testTransferSetup.py 60)
 # bin/demCollapseRheology.py (the collapse DEM's local mu(I, pg*) by a
 # Cartesian coarse-graining) on synthetic snapshots by hand (about 2 s)
 transfer_add_script(collapseRheology testCollapseRheology.py 60)
+# bin/demChute.py (the chute's layer coarse-graining, the fit of mu_inf and
+# I_o) against hand computations on a synthetic sheared lattice and on
+# synthetic chutes that follow a known branch (about 3 s)
+transfer_add_script(chuteRheology testDemChute.py 60)
 # bin/siloDischarge.py (the silo's discharge rate and Beverloo fit, shared by
 # the DEM and the continuum) against hand computations (about 1 s)
 transfer_add_script(siloDischarge testSiloDischarge.py 60)
