@@ -50,7 +50,10 @@ correction on) at each layer's (I, p*, pg*) for each dictionary given.
 The bed: the slip speed u_b, the downslope speed of the first layer of
 grains (the layer d/2 thick whose base is z_b), over the surface speed u_s
 (the mean over the top d of the bulk), and basalFriction sigma_xz/sigma_zz
-at z_b. The spread: each realisation's bulk means separately, their sd
+at z_b; slipLength b, Navier's: a straight line u = u_w + s (z - z_b)
+through the layers within 2 d above z_b, b = u_w/s (so the continuum's bed
+at z_b slips with u_w = b du/dz). The spread: each realisation's bulk means
+separately, their sd
 (the realisation-to-realisation error of one run), with the ensemble's
 standard error sd/sqrt(N).
 
@@ -332,6 +335,19 @@ def basal(prof, z_bed, d, layers):
     return u_b, u_s, float(-s[k, 0, 2]/s[k, 2, 2])
 
 
+def slip_length(prof, z_bed, d):
+    """Navier's slip length of the bed: a straight line through u(z) over
+    the layers whose centres lie within 2 d above the bed's top z_b,
+    u = u_w + s (z - z_b); b = u_w/s (the continuum's partial slip: the
+    wall speed u_w = b du/dz). Returns (b, u_w, s)."""
+    z = prof["z"]
+    sel = (z > z_bed) & (z < z_bed + 2.0*d) & (prof["phi"] > 0.3)
+    if sel.sum() < 3:
+        return float("nan"), float("nan"), float("nan")
+    s, u_w = np.polyfit(z[sel] - z_bed, prof["u"][sel], 1)
+    return float(u_w/s), float(u_w), float(s)
+
+
 def mean_sd(values):
     v = np.asarray(values, dtype=float)
     return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else float("nan")
@@ -389,6 +405,8 @@ def command_analyse(args):
     u_b, u_s, friction = basal(prof, z_bed, d, layers)
     slips = [basal(q, r["zBed"], d, layers) for q, r in zip(per, per_run)]
     slip_mean, slip_sd = mean_sd([a/b_ for a, b_, _ in slips])
+    b_slip, u_w, shear_bed = slip_length(prof, z_bed, d)
+    b_mean, b_sd = mean_sd([slip_length(q, r["zBed"], d)[0] for q, r in zip(per, per_run)])
     g_sin = material["g"]*math.sin(theta)
     acc_mean, acc_sd = mean_sd([r["acceleration"]/g_sin for r in per_run])
     summary = [
@@ -408,6 +426,9 @@ def command_analyse(args):
         ("accelerationRatio", acc_mean), ("accelerationRatioSd", acc_sd),
         ("slipSpeed", u_b), ("surfaceSpeed", u_s), ("slipRatio", u_b/u_s),
         ("slipRatioSd", slip_sd), ("basalFriction", friction),
+        ("slipLength", b_slip), ("slipLengthOverD", b_slip/d),
+        ("slipLengthSd", b_sd), ("slipLengthSem", b_sd/math.sqrt(n)),
+        ("wallSpeed", u_w), ("bedShearRate", shear_bed),
     ]
     z = prof["z"]
     top = (z > prof["zSurface"] - 3.0*d) & (z < prof["zSurface"] - 2.0*d)
@@ -427,9 +448,10 @@ def command_analyse(args):
     print("demChute: theta = %.2f deg (tan %.4f), %d realisation(s): bulk mu = %.4f "
           "+- %.4f (sd), I = %.4f +- %.4f, pg* %.1f, phi %.3f; sigma_xz/sigma_zz / tan = "
           "%.3f, sigma_zz / weight = %.3f, acceleration / g sin = %.4f; slip u_b/u_s = "
-          "%.3f" % (math.degrees(theta), math.tan(theta), n, bm["mu"], mu_sd, bm["I"],
-                    i_sd, bm["pgStar"], bm["phi"], dict(summary)["stressRatioOverTan"],
-                    dict(summary)["weightRatio"], acc_mean, u_b/u_s))
+          "%.3f, slip length %.3f d (sd %.3f d)" % (
+              math.degrees(theta), math.tan(theta), n, bm["mu"], mu_sd, bm["I"], i_sd,
+              bm["pgStar"], bm["phi"], dict(summary)["stressRatioOverTan"],
+              dict(summary)["weightRatio"], acc_mean, u_b/u_s, b_slip/d, b_sd/d))
     table = dict(summary)
     for name, m in mu_laws:
         print("demChute:   law %s: mu = %.4f, mu_DEM/mu_law = %.3f; surface speed %.4f m/s "

@@ -38,6 +38,8 @@ snapshots (no DEM run):
    1e-10, and none above the law's mu at I -> infinity, mu_inf f_p f_g; on
    a profile of uniform pressure law_speed is the straight line u_b +
    2 I sqrt(p/rho_p)/d z.
+2c. slip_length: a straight profile u = u_w + s (z - z_b) gives b = u_w/s
+   (0.004 m) exactly.
 4. chute_config: the inclination replaced, run.seed added; a template that
    sets run.seed is refused; a run whose geometry.type is not "chute" is
    refused.
@@ -214,6 +216,14 @@ with tempfile.TemporaryDirectory() as tmp:
     slope = 2.0*I_u*math.sqrt(100.0/rho_p)/d
     check(all(close(us[k], 0.05 + slope*zz[k], 1e-12) for k in range(10)),
           "law_speed at uniform pressure: u = u_b + 2 I sqrt(p/rho_p)/d z (slope %.5g /s)" % slope)
+
+    # 2c. the slip length of a straight profile u = 0.02 m/s + 5 /s (z - z_b)
+    zs = np.arange(20)*0.25*d
+    line = dict(z=zs, u=0.02 + 5.0*(zs - 1.1e-3), phi=np.full(20, 0.6))
+    b_s, u_w, sh = C.slip_length(line, 1.1e-3, d)
+    check(close(b_s, 0.004, 1e-9) and close(u_w, 0.02, 1e-9) and close(sh, 5.0, 1e-9),
+          "slip_length of u = 0.02 + 5 (z - z_b): b %.6g m (0.004), u_w %.6g, du/dz %.6g"
+          % (b_s, u_w, sh))
 
     # 3. the fit on synthetic chutes that follow a known branch
     cref = C.read_coefficients(APPENDIX)
