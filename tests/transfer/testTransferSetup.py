@@ -18,7 +18,9 @@
    cells wide, the setFields boxes hold L0 H0 (rows*DX full, the next row by
    its fraction) to 1e-12, the granular phase's d, rho_particle, k, rhoBulk
    and rho are the DEM's; an L0 that is not a multiple of the cell is an
-   error.
+   error; --bed-slip-length 1 mm writes the bed's partialSlip with
+   valueFraction DX/(DX + 2 B) = 2.5/4.5 (Navier's u_w = B du/dn by hand),
+   the default the tutorial's noSlip.
 5. deposit_centre and deposit_fraction_x on a three-bin profile by hand.
 6. --dem-seeds: seed_config writes the configuration with [run] seed = S
    (tomllib reads it back: seed S, every other key the original's) and
@@ -146,6 +148,27 @@ with tempfile.TemporaryDirectory() as tmp:
     check(raises_exit(tc.continuum_case, os.path.join(tmp, "bad"), bad,
                       coefficients, cell),
           "L0 = 21 mm on 2.5 mm cells is an error")
+    # --bed-slip-length: the bed's partialSlip; a Navier slip length of
+    # 1 mm on 2.5 mm cells: f = 2.5/(2.5 + 2) = 0.5555...; the default
+    # leaves the tutorial's noSlip
+    with open(os.path.join(case, "0", "U")) as f:
+        plain = f.read()
+    slip = tc.continuum_case(os.path.join(tmp, "s"), dem, coefficients, cell,
+                             bed_slip=1e-3)
+    with open(os.path.join(slip, "0", "U")) as f:
+        text = f.read()
+    m = re.search(r"^\s*bottom\s+\{ type partialSlip; valueFraction uniform "
+                  r"([-0-9.eE+]+); value uniform \(0 0 0\); \}", text, re.M)
+    check(m is not None and close(float(m.group(1)), 2.5/4.5, 1e-9)
+          and re.search(r"^\s*bottom\s+\{ type noSlip; \}", plain, re.M)
+          and close(tc.bed_slip_fraction(5e-3, 0.0), 1.0),
+          "bed slip 1 mm on 2.5 mm cells: partialSlip valueFraction %s "
+          "(2.5/4.5 = 0.5556); B = 0: 1, the default noSlip"
+          % (m.group(1) if m else None))
+    # u_w = (1 - f) u_P and the stress's (u_P - u_w)/(DX/2): u_w/dudn = B
+    f_ = tc.bed_slip_fraction(cell, 1e-3)
+    check(close((1 - f_)/(f_/(0.5*cell)), 1e-3, 1e-12),
+          "the face speed (1 - f) u_P over (u_P - u_w)/(DX/2) is B = 1 mm")
 
 # 5. the deposit's length and centre from a profile.csv
 with tempfile.TemporaryDirectory() as tmp:
