@@ -503,8 +503,11 @@ def command_run(args):
     import time
     angles = parse_list(args.angles, float, "--angles", 0.1, 44.9)
     seeds = parse_list(args.seeds, int, "--seeds", 1, 2**31)
-    demcore = args.demcore or os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                           "..", "build", "demCore", "demCore")
+    build = os.environ.get("GRANULAR_BUILD", os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "build"))
+    demcore = args.demcore or os.path.join(build, "demCore", "demCore")
+    if not os.access(demcore, os.X_OK):
+        raise SystemExit("demChute: no demCore program at %s: run ./Allwmake first" % demcore)
     os.makedirs(args.out, exist_ok=True)
     tasks = []
     for a in angles:

@@ -55,6 +55,12 @@ transfer_add_script(collapseSetup testTransferSetup.py 60)
 # bin/demCollapseRheology.py (the collapse DEM's local mu(I, pg*) by a
 # Cartesian coarse-graining) on synthetic snapshots by hand (about 2 s)
 transfer_add_script(collapseRheology testCollapseRheology.py 60)
+# a short DEM chute (chute.toml at 11 deg for 3 s, bin/demChute.py run):
+# the weight, the momentum balance and a flowing bulk (about 1 min alone)
+add_test(NAME transfer.chuteShort
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/testChuteShort.py
+            ${CMAKE_CURRENT_BINARY_DIR}/chuteShort)
+set_tests_properties(transfer.chuteShort PROPERTIES LABELS transfer TIMEOUT 900)
 # bin/demChute.py (the chute's layer coarse-graining, the fit of mu_inf and
 # I_o) against hand computations on a synthetic sheared lattice and on
 # synthetic chutes that follow a known branch (about 3 s)
