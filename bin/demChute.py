@@ -62,7 +62,10 @@ at the DEM's p* and pg* (none where tan(theta) exceeds the law's mu at
 I -> infinity), du/dz = 2 I sqrt(p/rho_p)/d, integrated upwards from the
 DEM's speed of the first layer: the velocity profile the law predicts for
 this chute given its pressure and its slip (u_law_<name>; at the surface
-surfaceSpeedLaw_<name>, with surfaceSpeedOverLaw_<name> = DEM/law).
+surfaceSpeedLaw_<name>, with surfaceSpeedOverLaw_<name> = DEM/law; nan
+where some layer below has no steady I; speedOverLawAtLawTop_<name> the
+DEM's over the law's at the highest layer that has one, lawTopDepthOverD_
+<name> its depth below the surface in d).
 
 Outputs in --out (default RUN/chute): profile.csv (z, phi, u, sigma_xx,
 sigma_yy, sigma_zz, sigma_xz, weight, p, mu, gammaDot, I, pStar, pgStar,
@@ -439,6 +442,15 @@ def command_analyse(args):
         u_top = float(np.mean(q[top])) if top.any() else float("nan")
         summary.append(("surfaceSpeedLaw_" + name, u_top))
         summary.append(("surfaceSpeedOverLaw_" + name, u_s/u_top))
+        # the highest layer where the law has a steady I: the DEM's speed
+        # over the law's there, and its depth below the surface (above it
+        # tan(theta) exceeds the law's largest mu at that pg*)
+        ok = np.where(np.isfinite(q) & (z > z_bed))[0]
+        k_top = int(ok[-1]) if ok.size else -1
+        summary.append(("lawTopDepthOverD_" + name,
+                        (prof["zSurface"] - z[k_top])/d if k_top >= 0 else float("nan")))
+        summary.append(("speedOverLawAtLawTop_" + name,
+                        float(prof["u"][k_top]/q[k_top]) if k_top >= 0 else float("nan")))
     write_csv(os.path.join(out, "summary.csv"), ["quantity", "value"],
               [(k, float(v) if not isinstance(v, int) else v) for k, v in summary])
     # the per-realisation bulk layers, for the fit's error
@@ -455,9 +467,11 @@ def command_analyse(args):
     table = dict(summary)
     for name, m in mu_laws:
         print("demChute:   law %s: mu = %.4f, mu_DEM/mu_law = %.3f; surface speed %.4f m/s "
-              "(DEM %.4f, the law's from the DEM's slip and pressure)" % (
+              "(DEM %.4f, the law's from the DEM's slip and pressure); u_DEM/u_law %.3f at the "
+              "highest layer with a steady law, %.1f d below the surface" % (
                   name, float(np.nanmean(m[b])), float(np.nanmean(prof["mu"][b]/m[b])),
-                  table["surfaceSpeedLaw_" + name], u_s))
+                  table["surfaceSpeedLaw_" + name], u_s,
+                  table["speedOverLawAtLawTop_" + name], table["lawTopDepthOverD_" + name]))
     print("demChute: wrote %s/profile.csv, summary.csv" % out)
 
 
@@ -546,42 +560,57 @@ def command_run(args):
     if args.coefficients:
         command_fit(argparse.Namespace(dirs=outs, coefficients=args.coefficients,
                                        out=os.path.join(args.out, "fit"),
-                                       max_acceleration=args.max_acceleration))
+                                       max_acceleration=args.max_acceleration,
+                                       free=args.free))
 
 
-def law_with(c, mu_inf, i_o):
-    q = dict(c)
-    q["mu_inf"], q["I_o"] = mu_inf, i_o
-    return q
+# the coefficients the fit may free: (log-scaled, lower bound, upper bound);
+# a bound None is set from the dictionary (mu_inf above mu_o)
+FREE = {"mu_inf": (False, None, 2.0), "I_o": (True, 1e-4, 10.0),
+        "aPrime": (False, 0.0, 0.99), "pgStar_o": (True, 1e-2, 100.0)}
 
 
-def fit_branch(data, c, start):
+def fit_branch(data, c, free, start):
     """Least squares of ln(mu_DEM/mu_law) over the layers DATA (I, p*, pg*,
-    mu) with mu_inf, I_o free; returns (mu_inf, I_o), the covariance of the
-    two from the Jacobian scaled by the residual, and the residuals."""
+    mu) with the coefficients FREE (keys of FREE) free from START; returns
+    their values, their covariance from the Jacobian scaled by the
+    residual, and the residuals."""
     from scipy.optimize import least_squares
     I, ps, pg, mu = data
+    logs = [FREE[k][0] for k in free]
+    lo = [math.log(FREE[k][1]) if FREE[k][0] else
+          (c["mu_o"] + 1e-3 if FREE[k][1] is None else FREE[k][1]) for k in free]
+    hi = [math.log(FREE[k][2]) if FREE[k][0] else FREE[k][2] for k in free]
+
+    def values(q):
+        return [math.exp(v) if lg else v for v, lg in zip(q, logs)]
 
     def residual(q):
-        cc = law_with(c, q[0], math.exp(q[1]))
+        cc = dict(c, **dict(zip(free, values(q))))
         return np.log(mu) - np.log([paperRheology.friction(a, b, e, 0.0, c=cc)
                                     for a, b, e in zip(I, ps, pg)])
-    r = least_squares(residual, [start[0], math.log(start[1])],
-                      bounds=([c["mu_o"] + 1e-3, math.log(1e-4)], [2.0, math.log(10.0)]))
-    dof = max(1, len(mu) - 2)
+    x0 = [min(max(math.log(v) if lg else v, a + 1e-9), b - 1e-9)
+          for v, lg, a, b in zip(start, logs, lo, hi)]
+    r = least_squares(residual, x0, bounds=(lo, hi))
+    dof = max(1, len(mu) - len(free))
     s2 = float((r.fun**2).sum())/dof
     try:
         cov = np.linalg.inv(r.jac.T @ r.jac)*s2
     except np.linalg.LinAlgError:
-        cov = np.full((2, 2), float("nan"))
-    mu_inf, i_o = float(r.x[0]), math.exp(r.x[1])
-    # the covariance of (mu_inf, ln I_o) to (mu_inf, I_o)
-    jac = np.diag([1.0, i_o])
-    return (mu_inf, i_o), jac @ cov @ jac, r.fun
+        cov = np.full((len(free), len(free)), float("nan"))
+    got = values(r.x)
+    # the covariance of the fit's variables (ln v for the log-scaled) to v's
+    jac = np.diag([v if lg else 1.0 for v, lg in zip(got, logs)])
+    return got, jac @ cov @ jac, r.fun
 
 
 def command_fit(args):
     c = read_coefficients(args.coefficients)
+    free = [k for k in args.free.split(",") if k]
+    bad = [k for k in free if k not in FREE]
+    if not free or bad or len(set(free)) != len(free):
+        raise SystemExit("demChute: fit: --free %s: allowed %s, each once" % (
+            args.free, ", ".join(FREE)))
     layers, per_index = [], {}
     angles = []
     used = []
@@ -607,47 +636,51 @@ def command_fit(args):
                 np.stack([z["r%d_%s" % (i, k)][b] for k in ("I", "pStar", "pgStar", "mu")],
                          axis=1).tolist())
             i += 1
-    if len(layers) < 3:
+    if len(layers) < len(free) + 1:
         raise SystemExit("demChute: fit: %d bulk layers in the steady chutes of %s (need "
-                         "3 or more)" % (len(layers), ", ".join(args.dirs)))
+                         "%d or more)" % (len(layers), ", ".join(args.dirs), len(free) + 1))
     data = np.array(layers).T
     before = np.log(data[3]) - np.log([paperRheology.friction(a, b, e, 0.0, c=c)
                                         for a, b, e in data[:3].T])
-    (mu_inf, i_o), cov, after = fit_branch(data, c, (c["mu_inf"], c["I_o"]))
+    best, cov, after = fit_branch(data, c, free, [c[k] for k in free])
     fits = []
     for i in sorted(per_index):
-        if len(per_index[i]) >= 3:
-            fits.append(fit_branch(np.array(per_index[i]).T, c, (mu_inf, i_o))[0])
+        if len(per_index[i]) >= len(free) + 1:
+            fits.append(fit_branch(np.array(per_index[i]).T, c, free, best)[0])
     n = len(fits)
     if n >= 2:
         f = np.array(fits)
-        sem = f.std(axis=0, ddof=1)/math.sqrt(n)
         sd = f.std(axis=0, ddof=1)
+        sem = sd/math.sqrt(n)
     else:
-        sem = sd = np.array([float("nan")]*2)
+        sem = sd = np.full(len(free), float("nan"))
     jac_err = np.sqrt(np.diag(cov))
     err = np.fmax(np.nan_to_num(sem, nan=0.0), jac_err)
     os.makedirs(args.out, exist_ok=True)
-    rows = [("mu_inf", mu_inf, err[0]), ("I_o", i_o, err[1]),
-            ("mu_infRealisationSd", sd[0], float("nan")), ("I_oRealisationSd", sd[1], float("nan")),
-            ("mu_infRealisationSem", sem[0], float("nan")), ("I_oRealisationSem", sem[1], float("nan")),
-            ("mu_infJacobianError", jac_err[0], float("nan")), ("I_oJacobianError", jac_err[1], float("nan")),
-            ("correlation", cov[0, 1]/math.sqrt(cov[0, 0]*cov[1, 1]), float("nan")),
-            ("layers", len(layers), float("nan")), ("angles", len(used), float("nan")),
-            ("realisations", n, float("nan")),
-            ("rmsLogResidualBefore", float(np.sqrt(np.mean(before**2))), float("nan")),
-            ("rmsLogResidualAfter", float(np.sqrt(np.mean(after**2))), float("nan")),
-            ("meanMuOverLawBefore", float(np.mean(np.exp(before))), float("nan")),
-            ("meanMuOverLawAfter", float(np.mean(np.exp(after))), float("nan"))]
+    nan = float("nan")
+    rows = [(k, v, e) for k, v, e in zip(free, best, err)]
+    rows += [(k + "RealisationSd", v, nan) for k, v in zip(free, sd)]
+    rows += [(k + "RealisationSem", v, nan) for k, v in zip(free, sem)]
+    rows += [(k + "JacobianError", v, nan) for k, v in zip(free, jac_err)]
+    for a in range(len(free)):
+        for b in range(a + 1, len(free)):
+            rows.append(("correlation_%s_%s" % (free[a], free[b]),
+                         cov[a, b]/math.sqrt(cov[a, a]*cov[b, b]), nan))
+    rms_before = float(np.sqrt(np.mean(before**2)))
+    rms_after = float(np.sqrt(np.mean(after**2)))
+    rows += [("layers", len(layers), nan), ("angles", len(used), nan), ("realisations", n, nan),
+             ("rmsLogResidualBefore", rms_before, nan), ("rmsLogResidualAfter", rms_after, nan),
+             ("meanMuOverLawBefore", float(np.mean(np.exp(before))), nan),
+             ("meanMuOverLawAfter", float(np.mean(np.exp(after))), nan)]
     for a, acc in angles:
-        rows.append(("accelerationRatio_theta%g" % a, acc, float("nan")))
+        rows.append(("accelerationRatio_theta%g" % a, acc, nan))
     write_csv(os.path.join(args.out, "highInertia.csv"), ["quantity", "value", "error"],
               [(k, float(v), float(e)) for k, v, e in rows])
     import re
     text = open(args.coefficients).read()
-    for key, value, e in (("mu_inf", mu_inf, err[0]), ("I_o", i_o, err[1])):
+    for key, value, e in zip(free, best, err):
         text, k = re.subn(r"^(\s*%s\s+)[^;\n]+;[^\n]*$" % key,
-                          lambda m, v=value, e=e, key=key: "%s%.6g;%s// +- %.2g, bin/demChute.py fit "
+                          lambda m, v=value, e=e: "%s%.6g;%s// +- %.2g, bin/demChute.py fit "
                           "(chute, %d angles, %d realisations)" % (
                               m.group(1), v, " "*max(1, 11 - len("%.6g;" % v)), e,
                               len(used), n), text, flags=re.M)
@@ -656,11 +689,12 @@ def command_fit(args):
                 args.coefficients, key))
     with open(os.path.join(args.out, "granularCoefficients"), "w") as f:
         f.write(text)
-    print("demChute: fit over %d bulk layers of %d chutes: mu_inf = %.4f +- %.4f, I_o = "
-          "%.4f +- %.4f (realisations: sd %.4f / %.4f over %d; Jacobian %.4f / %.4f); rms "
-          "ln(mu_DEM/mu_law) %.4f -> %.4f" % (len(layers), len(used), mu_inf, err[0],
-                                             i_o, err[1], sd[0], sd[1], n, jac_err[0],
-                                             jac_err[1], rows[12][1], rows[13][1]))
+    print("demChute: fit over %d bulk layers of %d chutes: %s (realisations: sd %s over %d; "
+          "Jacobian %s); rms ln(mu_DEM/mu_law) %.4f -> %.4f" % (
+              len(layers), len(used),
+              ", ".join("%s = %.4f +- %.4f" % (k, v, e) for k, v, e in zip(free, best, err)),
+              " / ".join("%.4f" % v for v in sd), n, " / ".join("%.4f" % v for v in jac_err),
+              rms_before, rms_after))
     print("demChute: wrote %s/highInertia.csv, granularCoefficients" % args.out)
 
 
@@ -679,6 +713,8 @@ def main(argv=None):
     f.add_argument("--max-acceleration", type=float, default=0.03,
                    help="leave out chutes whose mean acceleration exceeds this fraction of "
                         "g sin(theta) (default 0.03)")
+    f.add_argument("--free", default="mu_inf,I_o",
+                   help="the coefficients fitted (of %s; default mu_inf,I_o)" % ", ".join(FREE))
     r = sub.add_parser("run")
     r.add_argument("--angles", default="10,11,12,13,14")
     r.add_argument("--seeds", default="1,2,3")
@@ -691,6 +727,7 @@ def main(argv=None):
     r.add_argument("--law", action="append", help="NAME=FILE, the law beside the DEM")
     r.add_argument("--coefficients", help="the dictionary whose mu_inf, I_o the fit replaces")
     r.add_argument("--max-acceleration", type=float, default=0.03)
+    r.add_argument("--free", default="mu_inf,I_o")
     args = ap.parse_args(argv)
     {"analyse": command_analyse, "fit": command_fit, "run": command_run}[args.command](args)
 

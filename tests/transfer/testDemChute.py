@@ -250,7 +250,7 @@ with tempfile.TemporaryDirectory() as tmp:
         dirs.append(dd)
     fout = os.path.join(tmp, "fitout")
     C.command_fit(argparse.Namespace(dirs=dirs, coefficients=APPENDIX, out=fout,
-                                     max_acceleration=0.03))
+                                     max_acceleration=0.03, free="mu_inf,I_o"))
     res = {q["quantity"]: (float(q["value"]), float(q["error"]))
            for q in rows(os.path.join(fout, "highInertia.csv"))}
     check(abs(res["mu_inf"][0] - 0.33) < 1e-4 and abs(res["I_o"][0] - 0.21) < 1e-4,
@@ -266,7 +266,7 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(os.path.join(dirs[2], "summary.csv"), "w") as f:
         f.write("quantity,value\ninclination,12\naccelerationRatio,0.2\n")
     C.command_fit(argparse.Namespace(dirs=dirs, coefficients=APPENDIX,
-                                     out=os.path.join(tmp, "fit2"), max_acceleration=0.03))
+                                     out=os.path.join(tmp, "fit2"), max_acceleration=0.03, free="mu_inf,I_o"))
     res2 = {q["quantity"]: float(q["value"])
             for q in rows(os.path.join(tmp, "fit2", "highInertia.csv"))}
     check(res2["angles"] == 2 and res2["layers"] == 24,
