@@ -67,6 +67,6 @@ check(0.55 < summ["phiBulk"] < 0.66 and summ["slipRatio"] < 0.5 and summ["bulkLa
 for col in ("z", "phi", "u", "sigma_zz", "sigma_xz", "weight", "p", "mu", "I", "pgStar",
             "bulk", "mu_law_appendix", "u_law_appendix"):
     check(col in prof[0], "profile.csv has column %s" % col)
-for row in ("muBulk", "IBulk", "slipLength", "muOverLaw_appendix", "surfaceSpeedLaw_appendix"):
+for row in ("muBulk", "IBulk", "slipLength", "muOverLaw_appendix", "speedOverLawAtLawTop_appendix"):
     check(row in summ and math.isfinite(summ[row]), "summary.csv row %s = %g" % (row, summ.get(row, float("nan"))))
 finish()

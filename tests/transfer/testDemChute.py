@@ -27,10 +27,13 @@ snapshots (no DEM run):
    profile.csv and summary.csv to 3e-6 (the kinetic stress, from the
    lattice's spread of speeds in a layer, is 1e-6 of sigma_xx).
 3. The fit: profile.csv and realisations.npz of three synthetic chutes
-   whose layers follow the law with mu_inf = 0.33, I_o = 0.21 (every other
-   coefficient the appendix's) exactly: the fit gives them back to 1e-4
-   from the appendix's start (0.40, 0.07), the residual vanishes, and the
-   written dictionary carries the two values; with the realisations'
+   whose layers follow the law with mu_inf = 0.33, I_o = 0.21, aPrime =
+   0.5, pgStar_o = 1.5 (every other coefficient the appendix's) exactly:
+   from a dictionary with that f_g the fit of mu_inf, I_o gives them back
+   to 1e-4 from the start (0.40, 0.07), the residual vanishes, and the
+   written dictionary carries the two values; with all four free from the
+   appendix (0.40, 0.07, 0.75, 2.3) it gives back the four to 1e-3; --free
+   with a key it cannot fit is refused; with the realisations'
    mu scattered by +-1 % the sd of the per-realisation fits is finite; a
    chute whose accelerationRatio exceeds --max-acceleration is left out
    (and said so).
@@ -227,7 +230,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # 3. the fit on synthetic chutes that follow a known branch
     cref = C.read_coefficients(APPENDIX)
-    truth = dict(cref, mu_inf=0.33, I_o=0.21)
+    truth = dict(cref, mu_inf=0.33, I_o=0.21, aPrime=0.5, pgStar_o=1.5)
     dirs = []
     rng = np.random.default_rng(5)
     for j, (i_lo, i_hi) in enumerate(((0.02, 0.06), (0.05, 0.12), (0.1, 0.3))):
@@ -248,13 +251,23 @@ with tempfile.TemporaryDirectory() as tmp:
                     (("I", I), ("pStar", ps), ("pgStar", pg), ("bulk", np.ones(12, dtype=bool)),
                      ("mu", mu*(1 + 0.01*rng.standard_normal(12))))})
         dirs.append(dd)
+    # the dictionary with the truth's f_g (the fit of mu_inf, I_o keeps it)
+    import re
+    base = os.path.join(tmp, "baseCoefficients")
+    text = open(APPENDIX).read()
+    for key, value in (("aPrime", 0.5), ("pgStar_o", 1.5)):
+        text = re.sub(r"^(%s\s+)[^;]+;" % key, lambda m, v=value: "%s%g;" % (m.group(1), v),
+                      text, flags=re.M)
+    open(base, "w").write(text)
+    cbase = C.read_coefficients(base)
     fout = os.path.join(tmp, "fitout")
-    C.command_fit(argparse.Namespace(dirs=dirs, coefficients=APPENDIX, out=fout,
+    C.command_fit(argparse.Namespace(dirs=dirs, coefficients=base, out=fout,
                                      max_acceleration=0.03, free="mu_inf,I_o"))
     res = {q["quantity"]: (float(q["value"]), float(q["error"]))
            for q in rows(os.path.join(fout, "highInertia.csv"))}
     check(abs(res["mu_inf"][0] - 0.33) < 1e-4 and abs(res["I_o"][0] - 0.21) < 1e-4,
-          "fit: mu_inf %.6f (0.33), I_o %.6f (0.21) from the start 0.40, 0.07"
+          "fit (mu_inf, I_o free; f_g the truth's): mu_inf %.6f (0.33), I_o %.6f (0.21) from "
+          "the start 0.40, 0.07"
           % (res["mu_inf"][0], res["I_o"][0]))
     check(res["rmsLogResidualAfter"][0] < 1e-6 and res["rmsLogResidualBefore"][0] > 0.05,
           "fit: rms ln residual %.2e after, %.3f with the appendix's branch"
@@ -265,17 +278,32 @@ with tempfile.TemporaryDirectory() as tmp:
           % (res["mu_infRealisationSd"][0], res["mu_inf"][1], res["mu_infRealisationSem"][0]))
     with open(os.path.join(dirs[2], "summary.csv"), "w") as f:
         f.write("quantity,value\ninclination,12\naccelerationRatio,0.2\n")
-    C.command_fit(argparse.Namespace(dirs=dirs, coefficients=APPENDIX,
+    C.command_fit(argparse.Namespace(dirs=dirs, coefficients=base,
                                      out=os.path.join(tmp, "fit2"), max_acceleration=0.03, free="mu_inf,I_o"))
     res2 = {q["quantity"]: float(q["value"])
             for q in rows(os.path.join(tmp, "fit2", "highInertia.csv"))}
     check(res2["angles"] == 2 and res2["layers"] == 24,
           "a chute that accelerates (0.2 g sin theta) is left out: %d angles, %d layers"
           % (res2["angles"], res2["layers"]))
+    # all four free (the truth's f_g differs from the appendix's 0.75, 2.3)
+    C.command_fit(argparse.Namespace(dirs=dirs[:2], coefficients=APPENDIX,
+                                     out=os.path.join(tmp, "fit4"), max_acceleration=0.03,
+                                     free="mu_inf,I_o,aPrime,pgStar_o"))
+    res4 = {q["quantity"]: float(q["value"])
+            for q in rows(os.path.join(tmp, "fit4", "highInertia.csv"))}
+    check(all(abs(res4[k]/truth[k] - 1) < 1e-3 for k in ("mu_inf", "I_o", "aPrime", "pgStar_o")),
+          "fit --free mu_inf,I_o,aPrime,pgStar_o: %s (truth 0.33, 0.21, 0.5, 1.5)"
+          % {k: round(res4[k], 5) for k in ("mu_inf", "I_o", "aPrime", "pgStar_o")})
+    try:
+        C.command_fit(argparse.Namespace(dirs=dirs, coefficients=APPENDIX, out=tmp,
+                                         max_acceleration=0.03, free="mu_inf,beta"))
+        check(False, "--free mu_inf,beta is refused")
+    except SystemExit as e:
+        check("allowed mu_inf, I_o, aPrime, pgStar_o" in str(e), "--free mu_inf,beta is refused: %s" % e)
     coeffs = C.read_coefficients(os.path.join(fout, "granularCoefficients"))
     check(abs(coeffs["mu_inf"] - 0.33) < 1e-4 and abs(coeffs["I_o"] - 0.21) < 1e-4
-          and coeffs["mu_o"] == cref["mu_o"] and coeffs["aPrime"] == cref["aPrime"],
-          "the written dictionary: mu_inf %g, I_o %g, the others the appendix's"
+          and coeffs["mu_o"] == cbase["mu_o"] and coeffs["aPrime"] == cbase["aPrime"] == 0.5,
+          "the written dictionary: mu_inf %g, I_o %g, the others the base dictionary's"
           % (coeffs["mu_inf"], coeffs["I_o"]))
 
     # 4. configurations and refusals
