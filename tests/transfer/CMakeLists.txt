@@ -25,6 +25,18 @@ add_test(NAME transfer.collapse
             --dem-seeds 2,3,4,5)
 set_tests_properties(transfer.collapse PROPERTIES
     LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
+# the same with the bed's slip measured in DEM chutes (Navier, b = 0.46 d,
+# README "The bed's slip") on the converged 2.5 mm cells, the calibrated
+# dictionary of ./Allrun only (run ./Allrun first): the acceptance asserted
+# against the five realisations' mean
+add_test(NAME transfer.collapseSlip
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
+            ${CMAKE_CURRENT_BINARY_DIR}/slip --acceptance --
+            --cases 0.5,2 --silo none --cell-size 2.5e-3 --bed-slip-length 1.01e-3
+            --dem-seeds 2,3,4,5 --coefficients
+            calibrated=${CMAKE_CURRENT_LIST_DIR}/../../results/mainJob/calibration/fit/granularCoefficients)
+set_tests_properties(transfer.collapseSlip PROPERTIES
+    LABELS "transfer;long" TIMEOUT 5400 PROCESSORS 2)
 # The cohesive (wet) collapse at a = 0.5 (bin/transferComparison --sigma):
 # the DEM with the calibration's liquid bridges at sigma = 0.04 and 0.15 N/m
 # (Bo_g about 0.2 and 0.8), the continuum with the same sigma, contact angle
