@@ -67,6 +67,8 @@ transfer_add_script(collapseSetup testTransferSetup.py 60)
 # bin/demCollapseRheology.py (the collapse DEM's local mu(I, pg*) by a
 # Cartesian coarse-graining) on synthetic snapshots by hand (about 2 s)
 transfer_add_script(collapseRheology testCollapseRheology.py 60)
+# bin/collapseBedSlip.py (the continuum collapse's bed slip) by hand (0.2 s)
+transfer_add_script(collapseBedSlip testCollapseBedSlip.py 60)
 # a short DEM chute (chute.toml at 11 deg for 3 s, bin/demChute.py run):
 # the weight, the momentum balance and a flowing bulk (about 1 min alone)
 add_test(NAME transfer.chuteShort
