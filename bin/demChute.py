@@ -69,7 +69,9 @@ DEM's over the law's at the highest layer that has one, lawTopDepthOverD_
 
 Outputs in --out (default RUN/chute): profile.csv (z, phi, u, sigma_xx,
 sigma_yy, sigma_zz, sigma_xz, weight, p, mu, gammaDot, I, pStar, pgStar,
-bulk, mu_law_<name>, u_law_<name>), summary.csv (quantity,value).
+bulk, mu_law_<name>, u_law_<name>), summary.csv (quantity,value),
+realisations.npz (each realisation's layer I, p*, pg*, mu and bulk mask:
+the fit's per-realisation refits).
 
 fit: DIR are analyse outputs of chutes at several angles; a chute whose
 accelerationRatio exceeds --max-acceleration (default 0.03) is left out
@@ -86,6 +88,7 @@ DIR/granularCoefficients (the dictionary with mu_inf and I_o replaced and
 their errors in comments).
 """
 import argparse
+import csv
 import math
 import os
 import sys
@@ -356,12 +359,17 @@ def mean_sd(values):
     return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else float("nan")
 
 
+def cell_text(value):
+    if isinstance(value, str):
+        return value
+    return "%.8g" % value if isinstance(value, float) else str(value)
+
+
 def write_csv(path, head, rows):
     with open(path, "w") as f:
         f.write(",".join(head) + "\n")
-        for r in rows:
-            f.write(",".join(r if isinstance(r, str) else "%.8g" % r
-                             if isinstance(r, float) else str(r) for r in r) + "\n")
+        for row in rows:
+            f.write(",".join(cell_text(v) for v in row) + "\n")
 
 
 def command_analyse(args):
@@ -615,9 +623,10 @@ def command_fit(args):
     angles = []
     used = []
     for d in args.dirs:
-        rows = list(__import__("csv").DictReader(open(os.path.join(d, "profile.csv"))))
-        summ = {r["quantity"]: float(r["value"]) for r in
-                __import__("csv").DictReader(open(os.path.join(d, "summary.csv")))}
+        with open(os.path.join(d, "profile.csv")) as f:
+            rows = list(csv.DictReader(f))
+        with open(os.path.join(d, "summary.csv")) as f:
+            summ = {r["quantity"]: float(r["value"]) for r in csv.DictReader(f)}
         angles.append((summ["inclination"], summ["accelerationRatio"]))
         if abs(summ["accelerationRatio"]) > args.max_acceleration:
             print("demChute: fit: %s left out: its mean acceleration is %.3f g sin(theta) "
@@ -677,7 +686,8 @@ def command_fit(args):
     write_csv(os.path.join(args.out, "highInertia.csv"), ["quantity", "value", "error"],
               [(k, float(v), float(e)) for k, v, e in rows])
     import re
-    text = open(args.coefficients).read()
+    with open(args.coefficients) as f:
+        text = f.read()
     for key, value, e in zip(free, best, err):
         text, k = re.subn(r"^(\s*%s\s+)[^;\n]+;[^\n]*$" % key,
                           lambda m, v=value, e=e: "%s%.6g;%s// +- %.2g, bin/demChute.py fit "
