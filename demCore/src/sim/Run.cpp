@@ -219,7 +219,11 @@ RunSummary runParameters(const Parameters& pIn, const std::string& runDir, const
     {
         std::ostringstream os;
         os << sys.particles().size() << " particles (" << sys.particles().countKind(Free) << " free), "
-           << sys.domain().describe() << "; " << sys.law().describe() << "; dt = " << ts.dt
+           << sys.domain().describe();
+        if (p.geometry == "chute") // the box's own text does not know the tilt
+            os << ", a chute: gravity tilted by " << p.inclination << " deg, g = ("
+               << sys.settings().gravity.x << ", 0, " << sys.settings().gravity.z << ") m/s^2";
+        os << "; " << sys.law().describe() << "; dt = " << ts.dt
            << " s (t_c = " << ts.contactTime << " s), threads " << p.threads;
         log(os.str());
     }

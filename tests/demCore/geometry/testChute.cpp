@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 using namespace demcore;
@@ -142,6 +143,13 @@ TEST(Chute, GravityTiltsOnlyForTheRun)
     // periodic in x and y, floor at z = 0
     EXPECT_EQ(makeDomain(p, false)->images().size(), 9u);
     EXPECT_EQ(makeDomain(p, false)->walls().size(), 1u);
+    // the run's log names the tilt and the gravity vector
+    Parameters shortRun = p;
+    shortRun.duration = 0.01;
+    std::ostringstream log;
+    ASSERT_TRUE(test::runQuietly(shortRun, std::string(DEMCORE_TEST_TMP) + "/chuteLog", log).completed);
+    EXPECT_NE(log.str().find("a chute: gravity tilted by 20 deg, g = (3.3552"), std::string::npos)
+        << log.str();
 }
 
 TEST(Chute, BadKeysAreNamedWithValueAndLimit)
