@@ -98,27 +98,13 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 "..", "tutorials", "tools"))
-import foamFields  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paperRheology  # noqa: E402
-
-COEFFICIENT_KEYS = ("mu_o", "mu_inf", "I_o", "beta", "pStar_o", "aPrime",
-                    "pgStar_o", "alpha_1", "IStar", "a")
-
+from demCollapse import parameter  # noqa: E402
 
 def read_coefficients(path):
     """A granularCoefficients dictionary as paperRheology's dict."""
-    values = foamFields.read_dict_scalars(path)
-    missing = [k for k in COEFFICIENT_KEYS if k not in values]
-    if missing:
-        raise SystemExit("demChute: %s: no entry %s (a granularCoefficients "
-                         "dictionary has %s)" % (path, ", ".join(missing),
-                                                 ", ".join(COEFFICIENT_KEYS)))
-    return {k: values[k] for k in COEFFICIENT_KEYS}
-
-
-def parameter(f, key):
-    v = f["parameters"].attrs[key]
-    return v.decode() if isinstance(v, bytes) else v
+    return paperRheology.read_coefficients(path, "demChute")
 
 
 def segment_volume(z, r, lo, hi):

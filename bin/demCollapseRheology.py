@@ -67,7 +67,6 @@ import numpy as np
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "tutorials", "tools"))
 sys.path.insert(0, os.path.join(TOP, "bin"))
-import foamFields  # noqa: E402
 import paperRheology  # noqa: E402
 from demCollapse import parameter  # noqa: E402
 
@@ -77,8 +76,6 @@ GAUSS_W = (5.0/18.0, 8.0/18.0, 5.0/18.0)
 # the grains' fluctuations in D' (uncorrelated with s) lower the coaxial
 # tau and raise |D'|, so mu_DEM there is biased low (flowingRatio_<NAME>)
 FLOWING_I = 0.01
-COEFFICIENT_KEYS = ("mu_o", "mu_inf", "I_o", "beta", "pStar_o", "aPrime",
-                    "pgStar_o", "alpha_1", "IStar", "a")
 
 
 class Grid:
@@ -135,14 +132,7 @@ def snapshot_fields(grid, x, v, m, free, ci, force, branch, w, W):
 def read_coefficients(path):
     """A granularCoefficients dictionary as paperRheology's dict (every key
     of the law; a missing one is an error that names the file and key)."""
-    values = foamFields.read_dict_scalars(path)
-    missing = [k for k in COEFFICIENT_KEYS if k not in values]
-    if missing:
-        raise SystemExit("demCollapseRheology: %s: no entry %s (a "
-                         "granularCoefficients dictionary has %s)" % (
-                             path, ", ".join(missing),
-                             ", ".join(COEFFICIENT_KEYS)))
-    return {k: values[k] for k in COEFFICIENT_KEYS}
+    return paperRheology.read_coefficients(path, "demCollapseRheology")
 
 
 def load_runs(runs, t_start, t_end):

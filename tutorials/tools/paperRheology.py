@@ -16,6 +16,23 @@ import math
 APPENDIX = dict(mu_o=0.16, mu_inf=0.40, I_o=0.07, beta=0.50, pStar_o=0.90,
                 aPrime=0.75, pgStar_o=2.30, alpha_1=0.48, IStar=4.85e-5,
                 a=1.47)
+# the entries of a granularCoefficients dictionary that the law reads
+COEFFICIENT_KEYS = ("mu_o", "mu_inf", "I_o", "beta", "pStar_o", "aPrime",
+                    "pgStar_o", "alpha_1", "IStar", "a")
+
+
+def read_coefficients(path, program):
+    """A granularCoefficients dictionary as friction()'s dict c (every key
+    of the law; a missing one stops PROGRAM with an error that names the
+    file and the key)."""
+    import foamFields
+    values = foamFields.read_dict_scalars(path)
+    missing = [k for k in COEFFICIENT_KEYS if k not in values]
+    if missing:
+        raise SystemExit("%s: %s: no entry %s (a granularCoefficients "
+                         "dictionary has %s)" % (program, path, ", ".join(missing),
+                                                 ", ".join(COEFFICIENT_KEYS)))
+    return {k: values[k] for k in COEFFICIENT_KEYS}
 
 
 def capillary_force(sigma, contact_angle_deg, d):
