@@ -313,13 +313,20 @@ def bulk_means(prof):
                 phi=float(np.mean(prof["phi"][b])))
 
 
-def basal(prof, z_bed, d, layers):
+def surface_band(prof, d):
+    """The layers whose centres lie 2-3 d below the surface: where the
+    surface speed is read (the top of the bulk)."""
+    z = prof["z"]
+    return (z > prof["zSurface"] - 3.0*d) & (z < prof["zSurface"] - 2.0*d)
+
+
+def basal(prof, z_bed, d):
     """Slip speed of the first layer of grains over the surface speed, and
     sigma_xz/sigma_zz at the bed's top."""
     z = prof["z"]
     first = (z > z_bed) & (z < z_bed + 0.5*d + 1e-12)
     b = np.where(prof["bulk"])[0]
-    top = (z > prof["zSurface"] - 3.0*d) & (z < prof["zSurface"] - 2.0*d)
+    top = surface_band(prof, d)
     u_b = float(np.mean(prof["u"][first])) if first.any() else float("nan")
     u_s = float(np.mean(prof["u"][top])) if top.any() else float(prof["u"][b[-1]])
     k = int(np.argmin(np.abs(z - z_bed)))
@@ -399,8 +406,8 @@ def command_analyse(args):
     per_bulk = [bulk_means(q) for q in per if q["bulk"].any()]
     mu_mean, mu_sd = mean_sd([q["mu"] for q in per_bulk])
     i_mean, i_sd = mean_sd([q["I"] for q in per_bulk])
-    u_b, u_s, friction = basal(prof, z_bed, d, layers)
-    slips = [basal(q, r["zBed"], d, layers) for q, r in zip(per, per_run)]
+    u_b, u_s, friction = basal(prof, z_bed, d)
+    slips = [basal(q, r["zBed"], d) for q, r in zip(per, per_run)]
     slip_mean, slip_sd = mean_sd([a/b_ for a, b_, _ in slips])
     b_slip, u_w, shear_bed = slip_length(prof, z_bed, d)
     b_mean, b_sd = mean_sd([slip_length(q, r["zBed"], d)[0] for q, r in zip(per, per_run)])
@@ -428,7 +435,7 @@ def command_analyse(args):
         ("wallSpeed", u_w), ("bedShearRate", shear_bed),
     ]
     z = prof["z"]
-    top = (z > prof["zSurface"] - 3.0*d) & (z < prof["zSurface"] - 2.0*d)
+    top = surface_band(prof, d)
     for (name, m), (_, q) in zip(mu_laws, u_laws):
         summary.append(("muLaw_" + name, float(np.nanmean(m[b]))))
         summary.append(("muOverLaw_" + name, float(np.nanmean(prof["mu"][b]/m[b]))))
