@@ -85,7 +85,9 @@ profiles, refitted one realisation index at a time: the sd of those fits
 over sqrt(N)) and the fit's own (the Jacobian's covariance scaled by the
 residual); the larger is reported. Writes DIR/highInertia.csv and
 DIR/granularCoefficients (the dictionary with mu_inf and I_o replaced and
-their errors in comments).
+their errors in comments) and DIR/bedSlip, the bed's Navier slip length
+over the same steady chutes (write_bed_slip; bin/transferComparison's
+collapse bed reads it: tutorials/bedSlip is the shipped one).
 """
 import argparse
 import csv
@@ -605,6 +607,63 @@ def fit_branch(data, c, free, start):
     return got, jac @ cov @ jac, r.fun
 
 
+def write_bed_slip(path, chutes, command):
+    """The rough bed's Navier slip length b (u_w = b du/dn) over the steady
+    chutes, as an OpenFOAM dictionary: `chutes` is one (inclination,
+    slipLength, slipLengthSd, meanDiameter) per angle (analyse's summary:
+    each angle's realisations pooled). b is the mean over the angles and
+    its error the sd over the angles over sqrt(N): CHOICE, the angles'
+    spread (0.86-1.11 mm at 10-12 deg) exceeds each angle's realisation
+    error, so it is the spread of the slip over the flows, not a seed's
+    noise, that the one b of a continuum's bed carries. b is written to
+    three digits (its error is several per cent). Needs two or more angles
+    and one grain diameter. Returns (b, error)."""
+    if len(chutes) < 2:
+        raise SystemExit("demChute: fit: the bed's slip needs two or more steady chutes (%d)"
+                         % len(chutes))
+    diameters = sorted(set(c[3] for c in chutes))
+    if len(diameters) != 1:
+        raise SystemExit("demChute: fit: the chutes' meanDiameter differ (%s): one bed slip "
+                         "is for one grain" % ", ".join("%g" % v for v in diameters))
+    d = diameters[0]
+    b = np.array([c[1] for c in chutes])
+    mean, sd = float(b.mean()), float(b.std(ddof=1))
+    err = sd/math.sqrt(len(b))
+    angles = " ".join("%g" % c[0] for c in chutes)
+    with open(path, "w") as f:
+        f.write("""/*--------------------------------*- C++ -*----------------------------------*\\
+    granularRheology: the rough bed's slip, measured in DEM chutes
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      bedSlip;
+}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+// Navier's slip length b of demCore's rough bed of fixed grains (u_w = b
+// du/dn at the bed's top): a straight line through the first 2 d of each
+// steady chute's speed profile, each angle's realisations pooled. b: the
+// mean over the angles; error: their sd over sqrt(N).
+// Written by: %s
+
+slipLength          %.3g;   // [m] +- %.2g
+slipLengthError     %.2g;
+slipLengthSdAngles  %.2g;   // the spread over the angles
+slipLengthOverD     %.3g;
+meanDiameter        %.6g;   // [m] the grains' d the slip was measured with
+angles              (%s);   // [deg]
+perAngle            (%s);   // [m] each angle's b
+perAngleSd          (%s);   // [m] each angle's sd over its realisations
+
+// ************************************************************************* //
+""" % (command, mean, err, err, sd, mean/d, d, angles,
+                " ".join("%.4g" % v for v in b), " ".join("%.2g" % c[2] for c in chutes)))
+    return mean, err
+
+
 def command_fit(args):
     c = read_coefficients(args.coefficients)
     free = [k for k in args.free.split(",") if k]
@@ -615,6 +674,7 @@ def command_fit(args):
     layers, per_index = [], {}
     angles = []
     used = []
+    slips = []
     for d in args.dirs:
         with open(os.path.join(d, "profile.csv")) as f:
             rows = list(csv.DictReader(f))
@@ -627,6 +687,9 @@ def command_fit(args):
                       d, summ["accelerationRatio"], args.max_acceleration))
             continue
         used.append(d)
+        if "slipLength" in summ:
+            slips.append((summ["inclination"], summ["slipLength"],
+                          summ.get("slipLengthSd", float("nan")), summ["meanDiameter"]))
         for r in rows:
             if int(r["bulk"]):
                 layers.append([float(r[k]) for k in ("I", "pStar", "pgStar", "mu")])
@@ -698,7 +761,17 @@ def command_fit(args):
               ", ".join("%s = %.4f +- %.4f" % (k, v, e) for k, v, e in zip(free, best, err)),
               " / ".join("%.4f" % v for v in sd), n, " / ".join("%.4f" % v for v in jac_err),
               rms_before, rms_after))
-    print("demChute: wrote %s/highInertia.csv, granularCoefficients" % args.out)
+    written = "highInertia.csv, granularCoefficients"
+    if len(slips) == len(used) and len(slips) >= 2:
+        b, e = write_bed_slip(os.path.join(args.out, "bedSlip"), slips,
+                              "bin/demChute.py fit " + " ".join(args.dirs))
+        print("demChute: the bed's slip length over %d steady chutes: %.4g +- %.2g m (%.3f d)"
+              % (len(slips), b, e, b/slips[0][3]))
+        written += ", bedSlip"
+    else:
+        print("demChute: fit: no bedSlip written: %d of the %d steady chutes have a slipLength "
+              "(analyse them again) and two or more are needed" % (len(slips), len(used)))
+    print("demChute: wrote %s/%s" % (args.out, written))
 
 
 def main(argv=None):

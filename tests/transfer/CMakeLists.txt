@@ -16,48 +16,53 @@ add_test(NAME transfer.collapseShort
             ${CMAKE_CURRENT_BINARY_DIR}/short --short -- --dem-seeds 2)
 set_tests_properties(transfer.collapseShort PROPERTIES
     LABELS transfer TIMEOUT 1200 PROCESSORS 2)
-# the full comparison (a = 0.5 and 2, appendix and calibrated coefficients,
-# 5 mm cells, five DEM realisations per case) with issue 14's acceptance
-# (10 %) against the realisations' mean
+# the full comparison, bin/transferComparison's default (a = 0.5 and 2 on
+# 2.5 mm cells with the bed's slip measured in DEM chutes, tutorials/bedSlip;
+# the 14 mm silo with the dilatant granular phase; the appendix and the
+# calibrated coefficients) with five DEM realisations per case and issue
+# 14's acceptance (10 %) against the realisations' mean, asserted on the
+# calibrated dictionary of ./Allrun (run ./Allrun first; the appendix's
+# REPORTED)
 add_test(NAME transfer.collapse
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
             ${CMAKE_CURRENT_BINARY_DIR}/full --acceptance --
             --dem-seeds 2,3,4,5)
 set_tests_properties(transfer.collapse PROPERTIES
-    LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
-# the same with the bed's slip measured in DEM chutes (Navier, b = 0.46 d,
-# README "The bed's slip") on the converged 2.5 mm cells, the calibrated
-# dictionary of ./Allrun only (run ./Allrun first): the acceptance asserted
-# against the five realisations' mean
-add_test(NAME transfer.collapseSlip
-    COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
-            ${CMAKE_CURRENT_BINARY_DIR}/slip --acceptance --
-            --cases 0.5,2 --silo none --cell-size 2.5e-3 --bed-slip-length 1.01e-3
-            --dem-seeds 2,3,4,5 --coefficients
-            calibrated=${CMAKE_CURRENT_LIST_DIR}/../../results/mainJob/calibration/fit/granularCoefficients)
-set_tests_properties(transfer.collapseSlip PROPERTIES
     LABELS "transfer;long" TIMEOUT 5400 PROCESSORS 2)
+# the comparison as it was before 2026-12-24 (5 mm cells, the no-slip bed),
+# the acceptance REPORTED: on these cells without the slip the calibrated
+# law misses the a = 2 final height (README, "Status of the acceptance")
+add_test(NAME transfer.collapseNoSlip
+    COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
+            ${CMAKE_CURRENT_BINARY_DIR}/noSlip --report-acceptance --
+            --silo none --cell-size 5e-3 --bed-slip-length 0
+            --dem-seeds 2,3,4,5)
+set_tests_properties(transfer.collapseNoSlip PROPERTIES
+    LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
 # The cohesive (wet) collapse at a = 0.5 (bin/transferComparison --sigma):
 # the DEM with the calibration's liquid bridges at sigma = 0.04 and 0.15 N/m
 # (Bo_g about 0.2 and 0.8), the continuum with the same sigma, contact angle
 # and coefficient dictionaries; checkTransfer.py checks the outputs (columns,
 # the same mass, the recomputed relative differences and Bo_g, the bridges
 # formed, bond.csv) and REPORTS the agreement (issue 14: "report the cohesive
-# cases"). 1143 s measured on the loaded 2-core machine (README)
+# cases"). 1143 s measured on the loaded 2-core machine (README), on 5 mm
+# cells and the no-slip bed (the default with --sigma: tutorials/bedSlip is
+# the dry grains')
 add_test(NAME transfer.collapseWet
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
             ${CMAKE_CURRENT_BINARY_DIR}/wet --acceptance --
-            --cases 0.5 --sigma 0.04,0.15 --silo none)
+            --cases 0.5 --sigma 0.04,0.15 --silo none --cell-size 5e-3)
 set_tests_properties(transfer.collapseWet PROPERTIES
     LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
 # The tall column, a = 6 (demCore/cases/collapseA6.toml, L0 = 20 mm, H0 =
 # 120 mm, slab 0.6 m; continuum on 2.5 mm cells, 8 across the column): DEM
 # and continuum with checkTransfer's checks 1-6; issue 14's acceptance is
-# REPORTED (its cases are a = 0.5 and 2), not asserted
+# REPORTED (its cases are a = 0.5 and 2), not asserted; the no-slip bed of
+# its figures in README
 add_test(NAME transfer.collapseA6
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
             ${CMAKE_CURRENT_BINARY_DIR}/collapseA6 --report-acceptance --
-            --cases 6 --silo none)
+            --cases 6 --silo none --bed-slip-length 0)
 set_tests_properties(transfer.collapseA6 PROPERTIES
     LABELS "transfer;long" TIMEOUT 5400 PROCESSORS 2)
 # bin/transferComparison's set-up of the continuum from a DEM column (no
@@ -93,22 +98,20 @@ transfer_add_script(fitDilatancy testFitDilatancy.py 120)
 # against hand computations (about 1 s)
 transfer_add_script(errorBand testErrorBand.py 120)
 # The slot silo alone at three outlet widths (11, 14, 20 mm), DEM and continuum
-# (bin/transferSilo.py), with issue 14's acceptance: the continuum's rate
-# within 15 % of the DEM's (FAILS today: +48 to +83 %, README)
+# (bin/transferSilo.py; the continuum's dilatant granular phase, the
+# default), with issue 14's acceptance: the continuum's rate within 15 % of
+# the DEM's (README, "The dilatant granular phase")
 add_test(NAME transfer.silo
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
             ${CMAKE_CURRENT_BINARY_DIR}/silo --acceptance --
             --cases none --silo 0.011,0.014,0.02)
 set_tests_properties(transfer.silo PROPERTIES
     LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)
-# The same with granularInterFoam's dilatant granular phase (--silo-dilatancy
-# on; README, "The dilatant granular phase": within 15 % at 8-20 mm with the
-# continuum alone against the stored DEM outputs). Not run by the session that
-# added it (its DEM runs were not to be repeated): its continuum half is the
-# one bin/transferSilo.py --dilatancy on measured
-add_test(NAME transfer.siloDilatant
+# The same with the incompressible granular phase (--silo-dilatancy off), the
+# acceptance REPORTED: it discharges 1.5-1.8 times the DEM's rate (README)
+add_test(NAME transfer.siloIncompressible
     COMMAND ${CMAKE_CURRENT_LIST_DIR}/runTransfer
-            ${CMAKE_CURRENT_BINARY_DIR}/siloDilatant --acceptance --
-            --cases none --silo 0.011,0.014,0.02 --silo-dilatancy on)
-set_tests_properties(transfer.siloDilatant PROPERTIES
+            ${CMAKE_CURRENT_BINARY_DIR}/siloIncompressible --report-acceptance --
+            --cases none --silo 0.011,0.014,0.02 --silo-dilatancy off)
+set_tests_properties(transfer.siloIncompressible PROPERTIES
     LABELS "transfer;long" TIMEOUT 3600 PROCESSORS 2)

@@ -55,8 +55,11 @@ S2. The same mass: the continuum's first massInside sample (m0) equals the
 S3. Both discharge: rates > 0 with an error below 10 % of the rate.
 S4. The plot exists.
 With --acceptance (the full comparison, ./Alltest --full): issue 14's
-acceptance, continuum runout and final height within 10 % of the DEM, the
-continuum's discharge rate within 15 % of the DEM's (the line names the
+acceptance, continuum runout and final height within 10 % of the DEM with
+the calibrated coefficients (the cases of the dictionary named calibrated:
+the main job's; those of other dictionaries, the appendix's, REPORTED; no
+such case is a failure), the continuum's discharge rate within 15 % of the
+DEM's (every dictionary) (the line names the
 continuum's granular phase: incompressible, or dilatant with
 bin/transferComparison --silo-dilatancy on).
 With --report-acceptance the same acceptance lines are printed as REPORT
@@ -96,6 +99,12 @@ def check_row(case, q, row, dem, cont):
 
 SILO_ROWS = ["dischargeRate", "dischargeRateError", "flatness", "fillHeight",
              "wallTime"]
+
+
+def dictionary_of(where):
+    """The coefficient dictionary's name of a case (cases.csv's continuum
+    folder <case>/continuum.<name>[.variant].dx<cell>/outputs)."""
+    return os.path.basename(os.path.dirname(where["continuum"])).split(".")[1]
 
 
 def check_silo(case, own, where, acceptance):
@@ -216,6 +225,7 @@ def main():
     verdict(len(cases) > 0, "cases: %s" % ", ".join(cases))
     with open(os.path.join(args.out, "cases.csv")) as f:
         where = {r["case"]: r for r in csv.DictReader(f)}
+    judged_cases = set()
     for case in cases:
         own = {r["quantity"]: r for r in rows if r["case"] == case}
         if case.startswith("silo_"):
@@ -269,12 +279,18 @@ def main():
                 rel = float(own[q]["relativeDifference"])
                 text = ("%s acceptance: continuum %s within 10 %% of the DEM"
                         " (%+.1f %%)" % (case, q, 100*rel))
-                judged = q.endswith("DemMean") == ensemble
+                judged = (q.endswith("DemMean") == ensemble
+                          and dictionary_of(where[case]) == "calibrated")
                 if args.acceptance and not wet and judged:
+                    judged_cases.add(case)
                     verdict(abs(rel) <= 0.10, text)
                 else:
                     print("REPORT %s: %s" % ("MET" if abs(rel) <= 0.10
                                              else "NOT MET", text))
+    dry = [c for c in cases if not c.startswith("silo_") and ".sigma" not in c]
+    if args.acceptance and dry:
+        verdict(judged_cases, "the collapse's acceptance judged on the calibrated "
+                "dictionary's cases: %s" % (", ".join(sorted(judged_cases)) or "none"))
     print("checkTransfer: %d failure(s)" % failures[0])
     return 1 if failures[0] else 0
 

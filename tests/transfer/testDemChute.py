@@ -36,7 +36,10 @@ snapshots (no DEM run):
    with a key it cannot fit is refused; with the realisations'
    mu scattered by +-1 % the sd of the per-realisation fits is finite; a
    chute whose accelerationRatio exceeds --max-acceleration is left out
-   (and said so).
+   (and said so). The bed's slip (bedSlip): of slip lengths 0.8, 1.0, 1.3 mm
+   the mean 1.03 mm, sd 0.25 mm and error sd/sqrt(3) = 0.15 mm by hand; with
+   the accelerating chute left out 0.9 mm; chutes of two grain diameters
+   are refused.
 2b. The law's speed: law_inertial_number's I gives mu_law = tan(theta) to
    1e-10, and none above the law's mu at I -> infinity, mu_inf f_p f_g; on
    a profile of uniform pressure law_speed is the straight line u_b +
@@ -64,6 +67,7 @@ sys.path[:0] = [HERE, os.path.join(TOP, "bin"), os.path.join(TOP, "tutorials", "
 from transferChecks import check, close, finish  # noqa: E402
 import demChute as C  # noqa: E402
 import paperRheology  # noqa: E402
+import foamFields  # noqa: E402
 
 APPENDIX = os.path.join(TOP, "tutorials", "granularCoefficients")
 
@@ -245,7 +249,9 @@ with tempfile.TemporaryDirectory() as tmp:
             for k in range(12):
                 f.write("%g,%.12g,%.12g,%.12g,%.12g,1\n" % (k*1e-3, I[k], ps[k], pg[k], mu[k]))
         with open(os.path.join(dd, "summary.csv"), "w") as f:
-            f.write("quantity,value\ninclination,%g\naccelerationRatio,0.001\n" % (10 + j))
+            f.write("quantity,value\ninclination,%g\naccelerationRatio,0.001\n"
+                    "slipLength,%g\nslipLengthSd,1e-4\nmeanDiameter,%g\n"
+                    % (10 + j, (0.8e-3, 1.0e-3, 1.3e-3)[j], d))
         np.savez(os.path.join(dd, "realisations.npz"),
                  **{"r%d_%s" % (i, key): val for i in range(3) for key, val in
                     (("I", I), ("pStar", ps), ("pgStar", pg), ("bulk", np.ones(12, dtype=bool)),
@@ -276,15 +282,30 @@ with tempfile.TemporaryDirectory() as tmp:
           and res["mu_inf"][1] >= res["mu_infRealisationSem"][0],
           "fit: 3 realisations scattered 1 %%: sd of mu_inf %.4g, the error %.4g >= their sem %.4g"
           % (res["mu_infRealisationSd"][0], res["mu_inf"][1], res["mu_infRealisationSem"][0]))
+    # the bed's slip over the three: mean 1.0333 mm, sd 0.25166 mm, error
+    # sd/sqrt(3) = 0.14530 mm (by hand); written to three digits
+    bs = foamFields.read_dict_scalars(os.path.join(fout, "bedSlip"))
+    check(close(bs["slipLength"], 1.03e-3, 1e-12) and close(bs["slipLengthError"], 1.5e-4, 1e-12)
+          and close(bs["slipLengthSdAngles"], 2.5e-4, 1e-12) and close(bs["meanDiameter"], d)
+          and close(bs["slipLengthOverD"], 0.517, 1e-12),
+          "bedSlip of slip lengths 0.8, 1.0, 1.3 mm: %s (1.03e-3 +- 1.5e-4, sd 2.5e-4, 0.517 d)"
+          % bs)
     with open(os.path.join(dirs[2], "summary.csv"), "w") as f:
         f.write("quantity,value\ninclination,12\naccelerationRatio,0.2\n")
     C.command_fit(argparse.Namespace(dirs=dirs, coefficients=base,
                                      out=os.path.join(tmp, "fit2"), max_acceleration=0.03, free="mu_inf,I_o"))
     res2 = {q["quantity"]: float(q["value"])
             for q in rows(os.path.join(tmp, "fit2", "highInertia.csv"))}
-    check(res2["angles"] == 2 and res2["layers"] == 24,
-          "a chute that accelerates (0.2 g sin theta) is left out: %d angles, %d layers"
-          % (res2["angles"], res2["layers"]))
+    bs2 = foamFields.read_dict_scalars(os.path.join(tmp, "fit2", "bedSlip"))
+    check(res2["angles"] == 2 and res2["layers"] == 24 and close(bs2["slipLength"], 0.9e-3, 1e-12),
+          "a chute that accelerates (0.2 g sin theta) is left out: %d angles, %d layers, the bed "
+          "slip %g m (0.9e-3: the mean of 0.8 and 1.0 mm)"
+          % (res2["angles"], res2["layers"], bs2["slipLength"]))
+    try:
+        C.write_bed_slip(os.path.join(tmp, "bs"), [(10, 1e-3, 1e-4, d), (11, 1e-3, 1e-4, 2*d)], "x")
+        check(False, "chutes of two grain sizes are refused")
+    except SystemExit as e:
+        check("meanDiameter differ" in str(e), "chutes of two grain sizes are refused: %s" % e)
     # all four free (the truth's f_g differs from the appendix's 0.75, 2.3)
     C.command_fit(argparse.Namespace(dirs=dirs[:2], coefficients=APPENDIX,
                                      out=os.path.join(tmp, "fit4"), max_acceleration=0.03,

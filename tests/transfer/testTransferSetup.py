@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """Unit test of bin/transferComparison's set-up of a collapse case (no run):
 
-1. cell_size_for: 5 mm halved until the column holds 8 cells: L0 = 80, 40 mm
-   -> 5 mm, 39 mm (7.8 cells at 5 mm) and 20 mm -> 2.5 mm, 10 mm -> 1.25 mm;
-   a non-positive L0 is an error.
+1. cell_size_for: the default 2.5 mm halved until the column holds 8 cells:
+   L0 = 80, 40, 20 mm -> 2.5 mm, 19 mm (7.6 cells) -> 1.25 mm; from
+   --short's 5 mm: L0 = 40 mm -> 5 mm, 39 mm (7.8 cells) -> 2.5 mm, 10 mm
+   -> 1.25 mm; a non-positive L0 is an error.
 2. --cases lists: dem_config finds the shipped collapseA0.5/A2/A6.toml for
    each of 0.5, 2, 6 (a mixed list sets up each), an aspect ratio without a
-   file is an error; their columns get 5, 5 and 2.5 mm cells; --short
-   halves a = 2's column to 20 mm and refuses a = 6's (10 mm < 6 d).
+   file is an error; their columns get 2.5 mm cells each; --short halves a
+   = 2's column to 20 mm (5 mm cells: 4 across, halved to 2.5 mm) and
+   refuses a = 6's (10 mm < 6 d).
 3. The shipped a = 6 case: fillHeight/columnLength = 6.1 (bed included), the
    slab at least 1.4 times the front of a runout of 20 L0 (the a = 2 DEM's
    6.8 L0 grown linearly with a), 10 mm deep, the particles at the defaults
@@ -20,7 +22,11 @@
    and rho are the DEM's; an L0 that is not a multiple of the cell is an
    error; --bed-slip-length 1 mm writes the bed's partialSlip with
    valueFraction DX/(DX + 2 B) = 2.5/4.5 (Navier's u_w = B du/dn by hand),
-   the default the tutorial's noSlip.
+   B = 0 the tutorial's noSlip. bed_slip_length: a number is taken as it
+   is; the default reads tutorials/bedSlip (slipLength 1.01 mm, d 2.2 mm:
+   the values written there, and 0.46 d as in README); a file without
+   meanDiameter, a missing file, a negative length or one of 1 m are
+   errors.
 5. deposit_centre and deposit_fraction_x on a three-bin profile by hand.
 6. --dem-seeds: seed_config writes the configuration with [run] seed = S
    (tomllib reads it back: seed S, every other key the original's) and
@@ -61,16 +67,20 @@ def raises_exit(fn, *args):
 
 
 # 1. the default cell
-for L0, want in ((0.08, 5e-3), (0.04, 5e-3), (0.039, 2.5e-3), (0.02, 2.5e-3),
-                 (0.01, 1.25e-3)):
+for L0, want in ((0.08, 2.5e-3), (0.04, 2.5e-3), (0.02, 2.5e-3),
+                 (0.019, 1.25e-3)):
     got = tc.cell_size_for(L0)
     check(close(got, want, 1e-12), "cell_size_for(L0 = %g m) = %g m (want %g:"
           " %.1f cells across)" % (L0, got, want, L0/got))
+for L0, want in ((0.04, 5e-3), (0.039, 2.5e-3), (0.02, 2.5e-3), (0.01, 1.25e-3)):
+    got = tc.cell_size_for(L0, tc.SHORT_CELL)
+    check(close(got, want, 1e-12), "--short: cell_size_for(L0 = %g m, 5 mm) = %g m "
+          "(want %g: %.1f cells across)" % (L0, got, want, L0/got))
 check(raises_exit(tc.cell_size_for, 0.0), "cell_size_for(0) is an error")
 
 # 2. the configurations of a mixed list
 with tempfile.TemporaryDirectory() as tmp:
-    for case, L0, cell in (("0.5", 0.08, 5e-3), ("2", 0.04, 5e-3),
+    for case, L0, cell in (("0.5", 0.08, 2.5e-3), ("2", 0.04, 2.5e-3),
                            ("6", 0.02, 2.5e-3)):
         path = tc.dem_config(case, False, tmp)
         check(os.path.basename(path) == "collapseA%s.toml" % case
@@ -84,8 +94,9 @@ with tempfile.TemporaryDirectory() as tmp:
     check(raises_exit(tc.dem_config, "6", True, tmp),
           "--short --cases 6 (a 10 mm column, below 6 d) is an error")
     short = tc.dem_config("2", True, tmp)
-    check(close(tc.column_length(short), 0.02, 1e-12),
-          "--short --cases 2: the half-size column, L0 = 20 mm")
+    check(close(tc.column_length(short), 0.02, 1e-12)
+          and close(tc.cell_size_for(0.02, tc.SHORT_CELL), 2.5e-3, 1e-12),
+          "--short --cases 2: the half-size column, L0 = 20 mm, 2.5 mm cells")
 
 # 3. the shipped a = 6 configuration
 import tomllib  # noqa: E402
@@ -169,6 +180,21 @@ with tempfile.TemporaryDirectory() as tmp:
     f_ = tc.bed_slip_fraction(cell, 1e-3)
     check(close((1 - f_)/(f_/(0.5*cell)), 1e-3, 1e-12),
           "the face speed (1 - f) u_P over (u_P - u_w)/(DX/2) is B = 1 mm")
+    # bed_slip_length: the option's number or a bedSlip file
+    b, d_ = tc.bed_slip_length(None)
+    check(close(b, 1.01e-3, 1e-12) and close(d_, 2.2e-3, 1e-12)
+          and abs(b/d_ - 0.46) < 0.005,
+          "the default bed slip (tutorials/bedSlip): %g m for d = %g m (%.3f d)"
+          % (b, d_, b/d_))
+    check(tc.bed_slip_length("0") == (0.0, None)
+          and tc.bed_slip_length("1.5e-3") == (1.5e-3, None),
+          "--bed-slip-length 0 and 1.5e-3 are taken as they are")
+    nod = os.path.join(tmp, "noDiameter")
+    with open(nod, "w") as f:
+        f.write("slipLength 1e-3;\n")
+    for bad_value in (nod, os.path.join(tmp, "absent"), "-1e-3", "1"):
+        check(raises_exit(tc.bed_slip_length, bad_value),
+              "--bed-slip-length %s is an error" % os.path.basename(bad_value))
 
 # 5. the deposit's length and centre from a profile.csv
 with tempfile.TemporaryDirectory() as tmp:
