@@ -29,7 +29,7 @@ add_test(NAME transfer.collapse
             --dem-seeds 2,3,4,5)
 set_tests_properties(transfer.collapse PROPERTIES
     LABELS "transfer;long" TIMEOUT 5400 PROCESSORS 2)
-# the comparison as it was before 2026-12-24 (5 mm cells, the no-slip bed),
+# the comparison as it was until 2026-12-23 (5 mm cells, the no-slip bed),
 # the acceptance REPORTED: on these cells without the slip the calibrated
 # law misses the a = 2 final height (README, "Status of the acceptance")
 add_test(NAME transfer.collapseNoSlip
