@@ -107,8 +107,9 @@ def dictionary_of(where):
     return os.path.basename(os.path.dirname(where["continuum"])).split(".")[1]
 
 
-def check_silo(case, own, where, acceptance):
-    """S1-S4 (and the acceptance) of a silo case."""
+def check_silo(case, own, where, acceptance, report=False):
+    """S1-S4 (and the acceptance: asserted, or with REPORT printed) of a
+    silo case."""
     verdict(all(q in own for q in SILO_ROWS),
             "%s has the rows %s" % (case, ", ".join(SILO_ROWS)))
     dem, cont = summary(where["dem"]), summary(where["continuum"])
@@ -125,15 +126,19 @@ def check_silo(case, own, where, acceptance):
                 % (case, who, q, e, s["flatness"]))
     verdict(os.path.exists(where["plot"]), "%s plot %s" % (case,
                                                          where["plot"]))
-    if acceptance and "dischargeRate" in own:
+    if (acceptance or report) and "dischargeRate" in own:
         rel = float(own["dischargeRate"]["relativeDifference"])
         # the continuum's granular phase (check.py's summary: dilatancy 1
         # with granularInterFoam's dilatant phase, --silo-dilatancy on)
         phase = ("dilatant" if cont.get("dilatancy", 0.0) > 0.5
                  else "incompressible")
-        verdict(abs(rel) <= 0.15, "%s acceptance: continuum dischargeRate"
-                " within 15 %% of the DEM (%+.1f %%; %s granular phase)"
-                % (case, 100*rel, phase))
+        text = ("%s acceptance: continuum dischargeRate within 15 %% of the"
+                " DEM (%+.1f %%; %s granular phase)" % (case, 100*rel, phase))
+        if acceptance:
+            verdict(abs(rel) <= 0.15, text)
+        else:
+            print("REPORT %s: %s" % ("MET" if abs(rel) <= 0.15 else "NOT MET",
+                                     text))
 
 
 def check_wet(case, own, dem, cont, dem_dir, out):
@@ -229,7 +234,8 @@ def main():
     for case in cases:
         own = {r["quantity"]: r for r in rows if r["case"] == case}
         if case.startswith("silo_"):
-            check_silo(case, own, where[case], args.acceptance)
+            check_silo(case, own, where[case], args.acceptance,
+                       args.report_acceptance)
             continue
         need = ["runout", "finalHeight", "finalFront", "H0", "wallTime"]
         verdict(all(q in own for q in need),
