@@ -101,12 +101,6 @@ SILO_ROWS = ["dischargeRate", "dischargeRateError", "flatness", "fillHeight",
              "wallTime"]
 
 
-def dictionary_of(where):
-    """The coefficient dictionary's name of a case (cases.csv's continuum
-    folder <case>/continuum.<name>[.variant].dx<cell>/outputs)."""
-    return os.path.basename(os.path.dirname(where["continuum"])).split(".")[1]
-
-
 def check_silo(case, own, where, acceptance, report=False):
     """S1-S4 (and the acceptance: asserted, or with REPORT printed) of a
     silo case."""
@@ -286,7 +280,7 @@ def main():
                 text = ("%s acceptance: continuum %s within 10 %% of the DEM"
                         " (%+.1f %%)" % (case, q, 100*rel))
                 judged = (q.endswith("DemMean") == ensemble
-                          and dictionary_of(where[case]) == "calibrated")
+                          and where[case]["coefficients"] == "calibrated")
                 if args.acceptance and not wet and judged:
                     judged_cases.add(case)
                     verdict(abs(rel) <= 0.10, text)
