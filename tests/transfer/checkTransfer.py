@@ -223,7 +223,15 @@ def main():
     cases = sorted(set(r["case"] for r in rows))
     verdict(len(cases) > 0, "cases: %s" % ", ".join(cases))
     with open(os.path.join(args.out, "cases.csv")) as f:
-        where = {r["case"]: r for r in csv.DictReader(f)}
+        reader = csv.DictReader(f)
+        where = {r["case"]: r for r in reader}
+    need = ["case", "dem", "continuum", "plot", "coefficients"]
+    if reader.fieldnames != need:
+        verdict(False, "%s columns: %s (want %s: written by an older "
+                "bin/transferComparison? run it again)" % (
+                    os.path.join(args.out, "cases.csv"),
+                    ",".join(reader.fieldnames or []), ",".join(need)))
+        return 1
     judged_cases = set()
     for case in cases:
         own = {r["quantity"]: r for r in rows if r["case"] == case}
