@@ -232,7 +232,7 @@ def main():
                     os.path.join(args.out, "cases.csv"),
                     ",".join(reader.fieldnames or []), ",".join(need)))
         return 1
-    judged_cases = set()
+    judged_cases, dry = set(), []
     for case in cases:
         own = {r["quantity"]: r for r in rows if r["case"] == case}
         if case.startswith("silo_"):
@@ -274,6 +274,8 @@ def main():
         png = where[case]["plot"]
         verdict(os.path.exists(png), "%s plot %s" % (case, png))
         wet = dem.get("surfaceTension", 0.0) > 0
+        if not wet:
+            dry.append(case)
         if wet:
             check_wet(case, own, dem, cont, dem_dir, args.out)
         ensemble = "runoutDemMean" in own
@@ -295,7 +297,6 @@ def main():
                 else:
                     print("REPORT %s: %s" % ("MET" if abs(rel) <= 0.10
                                              else "NOT MET", text))
-    dry = [c for c in cases if not c.startswith("silo_") and ".sigma" not in c]
     if args.acceptance and dry:
         verdict(judged_cases, "the collapse's acceptance judged on the calibrated "
                 "dictionary's cases: %s" % (", ".join(sorted(judged_cases)) or "none"))
